@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(imitate VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Obstacle-aware imitation learning: GMM/GMR-modulated dynamical systems adapted by reinforcement learning")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUILD_SHARED_LIBS "Build the imitate libraries as shared libraries" ON)
+option(IMITATE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(IMITATE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
+option(IMITATE_WERROR "Treat warnings in project code as errors" ON)
+option(IMITATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(ImitateTargets)
+
+# The installed libraries find each other (and the CLI finds them) relative to itself.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+if(IMITATE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 CONFIG REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(fcl CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+# Source of truth for paths to the shared data used by tests (real data nobody here wrote).
+set(IMITATE_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "The shared/ folder beside the repository")
+
+add_subdirectory(core)
+add_subdirectory(collision)
+add_subdirectory(adapt)
+add_subdirectory(baselines)
+add_subdirectory(experiments)
+
+if(IMITATE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(IMITATE_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+# ---- install / export ----------------------------------------------------------------------
+install(EXPORT imitateTargets
+  NAMESPACE imitate::
+  FILE imitateTargets.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imitate)
+configure_package_config_file(cmake/imitateConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/imitateConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imitate)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/imitateConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/imitateConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/imitateConfigVersion.cmake"
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imitate)

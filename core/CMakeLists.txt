@@ -1,0 +1,15 @@
+imitate_add_library(core
+  SOURCES
+    src/error.cpp
+    src/random.cpp
+    src/arm_model.cpp
+    src/hoap3.cpp
+    src/reaching_task.cpp
+    src/demonstrations.cpp
+    src/synthetic_demonstrator.cpp
+    src/gmm.cpp
+    src/gmr.cpp
+    src/velocity_model.cpp
+    src/modulated_ds.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)

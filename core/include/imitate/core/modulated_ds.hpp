@@ -1,0 +1,91 @@
+// The modulated spring-damper dynamical system of the paper (eq. 8-11), with the joint-limit
+// factor L of footnote 1.
+//
+// Per control step of length dt, at time t_k = k dt:
+//   acc   = alpha (-vel + beta (goal - pos))            (eq. 8, gains in 1/s)
+//   v_ds  = vel + dt acc                                (eq. 9, vel = the robot's velocity)
+//   cmd   = (1 - gamma(t)) v_ds + gamma(t) profile(t)   (eq. 10)
+//   pos  += dt L(pos, cmd) cmd, clamped to the limits
+// gamma(t) = max((T - t) / T, 0)^2: the intent of eq. 11 (Fig. 4), 1 at t = 0 and 0 from T on.
+// The paper's per-step gains in [0, 1] are alpha dt and beta dt here.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "imitate/core/arm_model.hpp"
+#include "imitate/core/contact_model.hpp"
+
+namespace imitate {
+
+enum class DsMode {
+  kModulated,    ///< the paper's system: DS + modulation by the profile
+  kProfileOnly,  ///< ablation "RL without the DS": the profile is commanded directly
+};
+
+struct DsOptions {
+  double dt = 0.02;           ///< control step [s]
+  double settle_time = 1.0;   ///< horizon beyond T [s]; steps = round((T + settle_time) / dt)
+  double alpha = 8.0;         ///< damping gain [1/s] (alpha dt <= 1)
+  double beta = 2.0;          ///< stiffness gain [1/s]; beta = alpha / 4 is critical damping
+  DsMode mode = DsMode::kModulated;
+  bool isValid(std::string* error) const;
+};
+
+/// A sampled trajectory: N + 1 samples for N steps.
+struct Trajectory {
+  Eigen::VectorXd t;   ///< N + 1 times [s]
+  Eigen::MatrixXd q;   ///< n x (N + 1) postures [rad]
+  Eigen::MatrixXd dq;  ///< n x (N + 1) robot velocities [rad/s]; column k+1 is step k's velocity
+  void resize(int n, int steps);
+  int steps() const { return static_cast<int>(t.size()) - 1; }
+};
+
+/// What contact did during a run.
+struct DsRunStats {
+  bool contact = false;            ///< any step touched an obstacle
+  int contact_steps = 0;           ///< steps that touched
+  int first_contact_step = -1;     ///< index of the first touching step, -1 if none
+  double penetration_sum = 0.0;    ///< sum over steps of the penetration depth [m]
+  double min_clearance = std::numeric_limits<double>::infinity();  ///< [m]
+};
+
+/// Scratch for a run: one per thread.
+struct DsWorkspace {
+  DsWorkspace(int n, int steps);
+  Trajectory traj;
+  Eigen::VectorXd vel, cmd, next;
+};
+
+class ModulatedDs {
+ public:
+  /// \param duration  T, the demonstrated duration [s] (gamma reaches 0 at T)
+  ModulatedDs(const DsOptions& options, JointLimits limits, double duration);
+
+  int dim() const { return limits_.dim(); }
+  int steps() const { return steps_; }
+  double dt() const { return options_.dt; }
+  double duration() const { return duration_; }
+  const DsOptions& options() const { return options_; }
+  const JointLimits& limits() const { return limits_; }
+  /// The control times t_k = k dt, k = 0..N-1, where the profile is sampled.
+  Eigen::VectorXd controlTimes() const;
+  /// gamma(t) = max((T - t)/T, 0)^2.
+  double gamma(double t) const;
+
+  /// Runs from `start` to `goal` (dim n) under the modulation `profile` (n x N, column k at
+  /// t_k) into ws.traj. `contact` (with its workspace) may veto or report each step.
+  /// Allocation-free.
+  DsRunStats run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
+                 const Eigen::Ref<const Eigen::VectorXd>& start,
+                 const Eigen::Ref<const Eigen::VectorXd>& goal, DsWorkspace& ws,
+                 const ContactModel* contact = nullptr, ContactWorkspace* contact_ws = nullptr) const;
+
+ private:
+  DsOptions options_;
+  JointLimits limits_;
+  double duration_;
+  int steps_;
+};
+
+}  // namespace imitate

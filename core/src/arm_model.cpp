@@ -1,0 +1,200 @@
+#include "imitate/core/arm_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+JointLimits JointLimits::unbounded(int n) {
+  JointLimits l;
+  l.lower = Eigen::VectorXd::Constant(n, -std::numeric_limits<double>::infinity());
+  l.upper = Eigen::VectorXd::Constant(n, std::numeric_limits<double>::infinity());
+  l.margin = 0.0;
+  return l;
+}
+
+bool JointLimits::contains(const Eigen::Ref<const Eigen::VectorXd>& q, double tol) const {
+  checkSize("JointLimits::contains q", dim(), q.size());
+  for (int i = 0; i < dim(); ++i) {
+    if (!(q[i] >= lower[i] - tol && q[i] <= upper[i] + tol)) return false;
+  }
+  return true;
+}
+
+namespace {
+// C1 smoothstep on [0, 1]; 0 below, 1 above.
+double smoothstep(double x) {
+  if (x <= 0.0) return 0.0;
+  if (x >= 1.0) return 1.0;
+  return x * x * (3.0 - 2.0 * x);
+}
+}  // namespace
+
+double JointLimits::factor(int i, double q, double direction) const {
+  if (margin <= 0.0 || direction == 0.0) return 1.0;
+  const double room = direction > 0.0 ? upper[i] - q : q - lower[i];
+  return smoothstep(room / margin);
+}
+
+bool IkOptions::isValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (max_iterations < 1) return fail("IkOptions.max_iterations must be >= 1");
+  if (!(tolerance > 0.0)) return fail("IkOptions.tolerance must be > 0");
+  if (!(damping >= 0.0)) return fail("IkOptions.damping must be >= 0");
+  if (!(max_step > 0.0)) return fail("IkOptions.max_step must be > 0");
+  if (!(nullspace_gain >= 0.0 && nullspace_gain <= 1.0))
+    return fail("IkOptions.nullspace_gain must be in [0, 1]");
+  return true;
+}
+
+ArmData::ArmData(const ArmModel& model)
+    : frames(model.dof(), Eigen::Isometry3d::Identity()),
+      points(3, model.dof() + 1),
+      jacobian(6, model.dof()) {
+  points.setZero();
+  jacobian.setZero();
+}
+
+ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, Eigen::Vector3d hand_offset,
+                   Eigen::Isometry3d base)
+    : name_(std::move(name)), joints_(std::move(joints)), hand_offset_(hand_offset), base_(base) {
+  checkArgument(!joints_.empty(), "ArmModel needs at least one joint");
+  const int n = dof();
+  limits_.lower.resize(n);
+  limits_.upper.resize(n);
+  for (int i = 0; i < n; ++i) {
+    JointSpec& j = joints_[i];
+    checkArgument(j.axis.norm() > 1e-12, "ArmModel: joint '" + j.name + "' has a zero axis");
+    checkArgument(j.lower < j.upper, "ArmModel: joint '" + j.name + "' needs lower < upper");
+    j.axis.normalize();
+    limits_.lower[i] = j.lower;
+    limits_.upper[i] = j.upper;
+    if (i > 0) reach_ += j.offset.norm();
+  }
+  reach_ += hand_offset_.norm();
+  // The band where L acts must fit twice into the narrowest joint range.
+  double narrowest = (limits_.upper - limits_.lower).minCoeff();
+  limits_.margin = std::min(limits_.margin, 0.25 * narrowest);
+}
+
+std::vector<std::string> ArmModel::jointNames() const {
+  std::vector<std::string> names;
+  for (const auto& j : joints_) names.push_back(j.name);
+  return names;
+}
+
+void ArmModel::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, ArmData& data) const {
+  checkSize("ArmModel::forwardKinematics q", dof(), q.size());
+  Eigen::Isometry3d pose = base_;
+  for (int i = 0; i < dof(); ++i) {
+    const JointSpec& j = joints_[i];
+    pose.translate(j.offset);
+    pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
+    data.frames[i] = pose;
+    data.points.col(i) = pose.translation();
+  }
+  data.points.col(dof()) = pose * hand_offset_;
+}
+
+void ArmModel::computeJacobian(const Eigen::Ref<const Eigen::VectorXd>& q, ArmData& data) const {
+  forwardKinematics(q, data);
+  const Eigen::Vector3d p = data.points.col(dof());
+  for (int i = 0; i < dof(); ++i) {
+    const Eigen::Vector3d z = data.frames[i].linear() * joints_[i].axis;
+    data.jacobian.block<3, 1>(0, i) = z.cross(p - data.points.col(i));
+    data.jacobian.block<3, 1>(3, i) = z;
+  }
+}
+
+Eigen::Vector3d ArmModel::handPosition(const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  ArmData data(*this);
+  forwardKinematics(q, data);
+  return data.points.col(dof());
+}
+
+double ArmModel::solveIkFrom(const Eigen::Vector3d& target,
+                             const Eigen::Ref<const Eigen::VectorXd>& seed,
+                             const Eigen::Ref<const Eigen::VectorXd>& rest,
+                             const IkOptions& options, Eigen::VectorXd& q) const {
+  checkSize("ArmModel::inverseKinematics seed", dof(), seed.size());
+  checkSize("ArmModel::inverseKinematics rest", dof(), rest.size());
+  const int n = dof();
+  ArmData data(*this);
+  q = seed.cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+  double residual = std::numeric_limits<double>::infinity();
+  const double lambda2 = options.damping * options.damping;
+  for (int it = 0; it < options.max_iterations; ++it) {
+    computeJacobian(q, data);
+    const Eigen::Vector3d err = target - data.points.col(n);
+    residual = err.norm();
+    if (residual < options.tolerance) break;
+    const Eigen::Matrix<double, 3, Eigen::Dynamic> J = data.jacobian.topRows<3>();
+    const Eigen::Matrix3d JJt = J * J.transpose() + lambda2 * Eigen::Matrix3d::Identity();
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(JJt);
+    Eigen::VectorXd dq = J.transpose() * ldlt.solve(err);
+    // Secondary task: stay near the rest posture, projected into the (damped) null space.
+    // The projector uses the undamped pseudo-inverse: with the damped one the secondary task
+    // leaks into the primary and IK settles short of the target.
+    const Eigen::Matrix3d JJt0 = J * J.transpose() + 1e-12 * Eigen::Matrix3d::Identity();
+    const Eigen::MatrixXd Jpinv = J.transpose() * JJt0.ldlt().solve(Eigen::Matrix3d::Identity());
+    const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - Jpinv * J;
+    dq += options.nullspace_gain * N * (rest - q);
+    const double step = dq.cwiseAbs().maxCoeff();
+    if (step > options.max_step) dq *= options.max_step / step;
+    q = (q + dq).cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+  }
+  forwardKinematics(q, data);
+  return (target - data.points.col(n)).norm();
+}
+
+Eigen::VectorXd ArmModel::inverseKinematics(const Eigen::Vector3d& target,
+                                            const Eigen::Ref<const Eigen::VectorXd>& seed,
+                                            const IkOptions& options) const {
+  std::string why;
+  checkArgument(options.isValid(&why), why);
+  checkArgument(target.allFinite(), "inverseKinematics: target is not finite");
+  const double dist = (target - base_ * joints_[0].offset).norm();
+  auto fmt = [](const Eigen::Vector3d& p) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "(%.4f, %.4f, %.4f)", p.x(), p.y(), p.z());
+    return std::string(buf);
+  };
+  if (dist > reach_) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, " is out of reach: %.4f m from the shoulder, the arm reaches %.4f m",
+                  dist, reach_);
+    throw InputError("hand target " + fmt(target) + buf);
+  }
+  // Seeds: the caller's, then the middle of the box and a few deterministic spreads around it.
+  std::vector<Eigen::VectorXd> seeds{seed};
+  const Eigen::VectorXd mid = 0.5 * (limits_.lower + limits_.upper);
+  const Eigen::VectorXd half = 0.5 * (limits_.upper - limits_.lower);
+  seeds.push_back(mid);
+  for (int s = 0; s < 8; ++s) {
+    Eigen::VectorXd v(dof());
+    for (int i = 0; i < dof(); ++i) v[i] = mid[i] + half[i] * 0.6 * std::sin(1.7 * (s + 1) * (i + 1));
+    seeds.push_back(v);
+  }
+  Eigen::VectorXd best, q;
+  double best_res = std::numeric_limits<double>::infinity();
+  for (const auto& s : seeds) {
+    const double res = solveIkFrom(target, s, seed, options, q);
+    if (res < best_res) {
+      best_res = res;
+      best = q;
+    }
+    if (res < options.tolerance) return q;
+  }
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " is not reachable within the joint limits (best residual %.2e m)",
+                best_res);
+  throw InputError("hand target " + fmt(target) + buf);
+}
+
+}  // namespace imitate

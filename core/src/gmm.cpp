@@ -1,0 +1,224 @@
+#include "imitate/core/gmm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+bool GmmFitOptions::isValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (components < 1) return fail("GmmFitOptions.components must be >= 1");
+  if (max_iterations < 1) return fail("GmmFitOptions.max_iterations must be >= 1");
+  if (!(tolerance >= 0.0)) return fail("GmmFitOptions.tolerance must be >= 0");
+  if (!(regularization >= 0.0)) return fail("GmmFitOptions.regularization must be >= 0");
+  if (!(min_variance >= 0.0)) return fail("GmmFitOptions.min_variance must be >= 0");
+  if (kmeans_iterations < 0) return fail("GmmFitOptions.kmeans_iterations must be >= 0");
+  return true;
+}
+
+namespace {
+constexpr double kLog2Pi = 1.8378770664093453;
+
+double logSumExp(const Eigen::Ref<const Eigen::VectorXd>& a) {
+  const double m = a.maxCoeff();
+  if (!std::isfinite(m)) return m;
+  return m + std::log((a.array() - m).exp().sum());
+}
+}  // namespace
+
+Gmm::Gmm(std::vector<Component> components) : components_(std::move(components)) {
+  checkArgument(!components_.empty(), "Gmm needs at least one component");
+  const int d = static_cast<int>(components_[0].mean.size());
+  checkArgument(d >= 1, "Gmm: component means must have dimension >= 1");
+  double total = 0.0;
+  for (size_t k = 0; k < components_.size(); ++k) {
+    const auto& c = components_[k];
+    const std::string who = "Gmm component " + std::to_string(k);
+    checkSize((who + " mean").c_str(), d, c.mean.size());
+    checkSize((who + " covariance rows").c_str(), d, c.covariance.rows());
+    checkSize((who + " covariance cols").c_str(), d, c.covariance.cols());
+    checkArgument(c.prior > 0.0 && std::isfinite(c.prior), who + ": prior must be > 0");
+    checkArgument(c.mean.allFinite() && c.covariance.allFinite(), who + ": non-finite values");
+    checkArgument((c.covariance - c.covariance.transpose()).cwiseAbs().maxCoeff() <=
+                      1e-9 * (1.0 + c.covariance.cwiseAbs().maxCoeff()),
+                  who + ": covariance is not symmetric");
+    total += c.prior;
+  }
+  checkArgument(std::abs(total - 1.0) < 1e-6, "Gmm: priors must sum to 1");
+  for (size_t k = 0; k < components_.size(); ++k) {
+    auto& c = components_[k];
+    c.prior /= total;
+    c.covariance = 0.5 * (c.covariance + c.covariance.transpose());
+    chol_.emplace_back(c.covariance);
+    checkArgument(chol_.back().info() == Eigen::Success,
+                  "Gmm component " + std::to_string(k) + ": covariance is not positive definite");
+    const auto& L = chol_.back().matrixL();
+    double logdet = 0.0;
+    for (int i = 0; i < d; ++i) logdet += 2.0 * std::log(L(i, i));
+    log_norm_.push_back(std::log(c.prior) - 0.5 * (d * kLog2Pi + logdet));
+  }
+}
+
+double Gmm::logGaussian(int k, const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  checkSize("Gmm::logGaussian x", dim(), x.size());
+  const Eigen::VectorXd z = chol_[k].matrixL().solve(x - components_[k].mean);
+  return log_norm_[k] - std::log(components_[k].prior) - 0.5 * z.squaredNorm();
+}
+
+double Gmm::logDensity(const Eigen::Ref<const Eigen::VectorXd>& x) const {
+  Eigen::VectorXd a(size());
+  for (int k = 0; k < size(); ++k) a[k] = std::log(components_[k].prior) + logGaussian(k, x);
+  return logSumExp(a);
+}
+
+double Gmm::logLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& data) const {
+  checkSize("Gmm::logLikelihood data rows", dim(), data.rows());
+  double s = 0.0;
+  for (int j = 0; j < data.cols(); ++j) s += logDensity(data.col(j));
+  return s;
+}
+
+int Gmm::freeParameters() const {
+  const int d = dim();
+  return (size() - 1) + size() * d + size() * d * (d + 1) / 2;
+}
+
+double Gmm::bic(const Eigen::Ref<const Eigen::MatrixXd>& data) const {
+  return -2.0 * logLikelihood(data) + freeParameters() * std::log(static_cast<double>(data.cols()));
+}
+
+Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions& options,
+             GmmFitReport* report) {
+  std::string why;
+  if (!options.isValid(&why)) throw std::invalid_argument(why);
+  const int d = static_cast<int>(data.rows());
+  const int m = static_cast<int>(data.cols());
+  const int K = options.components;
+  if (d < 1) throw InputError("GMM training data has no dimensions");
+  for (int j = 0; j < m; ++j)
+    if (!data.col(j).allFinite())
+      throw InputError("GMM training data: sample " + std::to_string(j) + " is not finite");
+  if (m < 2 * K)
+    throw InputError("GMM training data: " + std::to_string(m) + " samples cannot support " +
+                     std::to_string(K) + " components (need at least " + std::to_string(2 * K) +
+                     ")");
+
+  const Eigen::VectorXd data_mean = data.rowwise().mean();
+  const Eigen::VectorXd data_var =
+      ((data.colwise() - data_mean).array().square().rowwise().sum() / m).matrix();
+  const Eigen::VectorXd reg =
+      (options.regularization * data_var).array() + options.min_variance;
+  if (!(reg.minCoeff() > 0.0))
+    throw InputError(
+        "GMM training data: a dimension has zero variance and no covariance floor is set");
+
+  // Initial assignment: equal slices of dimension 0 (time), as in the field's usual practice.
+  std::vector<int> order(m);
+  for (int j = 0; j < m; ++j) order[j] = j;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return data(0, a) < data(0, b); });
+  Eigen::MatrixXd resp = Eigen::MatrixXd::Zero(K, m);  // responsibilities, K x M
+  for (int r = 0; r < m; ++r) {
+    const int k = std::min(K - 1, static_cast<int>(static_cast<long>(r) * K / m));
+    resp(k, order[r]) = 1.0;
+  }
+  if (options.init == GmmInit::kKMeans) {
+    // Lloyd iterations on data scaled by the per-dimension std, from the slice centres.
+    const Eigen::ArrayXd scale = data_var.array().sqrt().max(1e-12);
+    Eigen::MatrixXd z = (data.colwise() - data_mean).array().colwise() / scale;
+    Eigen::MatrixXd centres = (z * resp.transpose()).array().rowwise() /
+                              resp.rowwise().sum().transpose().array().max(1.0);
+    std::vector<int> assign(m, -1);
+    for (int it = 0; it < options.kmeans_iterations; ++it) {
+      bool changed = false;
+      for (int j = 0; j < m; ++j) {
+        int best = 0;
+        double bd = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < K; ++k) {
+          const double dd = (z.col(j) - centres.col(k)).squaredNorm();
+          if (dd < bd) {
+            bd = dd;
+            best = k;
+          }
+        }
+        if (assign[j] != best) changed = true;
+        assign[j] = best;
+      }
+      Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(d, K);
+      Eigen::VectorXd cnt = Eigen::VectorXd::Zero(K);
+      for (int j = 0; j < m; ++j) {
+        sum.col(assign[j]) += z.col(j);
+        cnt[assign[j]] += 1.0;
+      }
+      for (int k = 0; k < K; ++k)
+        if (cnt[k] > 0) centres.col(k) = sum.col(k) / cnt[k];  // empty clusters keep their centre
+      if (!changed) break;
+    }
+    resp.setZero();
+    for (int j = 0; j < m; ++j) resp(assign[j], j) = 1.0;
+  }
+
+  std::vector<Component> comps(K);
+  auto mstep = [&]() {
+    const Eigen::VectorXd nk = resp.rowwise().sum();
+    for (int k = 0; k < K; ++k) {
+      Component& c = comps[k];
+      if (nk[k] < 1e-10) {
+        // An empty component: restart it on the whole data with a tiny prior rather than NaN.
+        c.prior = 1e-6;
+        c.mean = data_mean;
+        c.covariance = data_var.asDiagonal();
+        c.covariance.diagonal() += reg;
+        continue;
+      }
+      c.prior = nk[k] / m;
+      c.mean = data * resp.row(k).transpose() / nk[k];
+      const Eigen::MatrixXd centred = data.colwise() - c.mean;
+      c.covariance = (centred * resp.row(k).asDiagonal() * centred.transpose()) / nk[k];
+      c.covariance.diagonal() += reg;
+    }
+    double total = 0.0;
+    for (auto& c : comps) total += c.prior;
+    for (auto& c : comps) c.prior /= total;
+  };
+
+  mstep();
+  GmmFitReport rep;
+  Gmm model(comps);
+  double prev = -std::numeric_limits<double>::infinity();
+  Eigen::MatrixXd logp(K, m);
+  for (int it = 0; it < options.max_iterations; ++it) {
+    // E-step with log-sum-exp, batched per component; the log-likelihood of the current model
+    // comes for free.
+    for (int k = 0; k < K; ++k) {
+      const Eigen::MatrixXd z =
+          model.chol_[k].matrixL().solve(data.colwise() - model.components_[k].mean);
+      logp.row(k) = (model.log_norm_[k] - 0.5 * z.colwise().squaredNorm().array()).matrix();
+    }
+    double ll = 0.0;
+    for (int j = 0; j < m; ++j) {
+      const double lse = logSumExp(logp.col(j));
+      ll += lse;
+      resp.col(j) = (logp.col(j).array() - lse).exp();
+    }
+    rep.log_likelihood.push_back(ll);
+    rep.iterations = it + 1;
+    if (std::isfinite(prev) && (ll - prev) <= options.tolerance * m) {
+      rep.converged = true;
+      break;
+    }
+    prev = ll;
+    mstep();
+    model = Gmm(comps);
+  }
+  if (report) *report = rep;
+  return model;
+}
+
+}  // namespace imitate

@@ -1,0 +1,105 @@
+#include "imitate/core/modulated_ds.hpp"
+
+#include <cmath>
+
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+bool DsOptions::isValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(dt > 0.0 && dt <= 1.0)) return fail("DsOptions.dt must be in (0, 1] s");
+  if (!(settle_time >= 0.0)) return fail("DsOptions.settle_time must be >= 0 s");
+  if (!(alpha > 0.0 && alpha * dt <= 1.0)) return fail("DsOptions.alpha must be in (0, 1/dt] 1/s");
+  if (!(beta > 0.0 && beta * dt <= 1.0)) return fail("DsOptions.beta must be in (0, 1/dt] 1/s");
+  return true;
+}
+
+void Trajectory::resize(int n, int steps) {
+  t.resize(steps + 1);
+  q.resize(n, steps + 1);
+  dq.resize(n, steps + 1);
+}
+
+DsWorkspace::DsWorkspace(int n, int steps) : vel(n), cmd(n), next(n) { traj.resize(n, steps); }
+
+ModulatedDs::ModulatedDs(const DsOptions& options, JointLimits limits, double duration)
+    : options_(options), limits_(std::move(limits)), duration_(duration) {
+  std::string why;
+  checkArgument(options_.isValid(&why), why);
+  checkArgument(duration_ > 0.0 && std::isfinite(duration_), "ModulatedDs: duration must be > 0");
+  checkArgument(limits_.dim() >= 1, "ModulatedDs: limits must have dimension >= 1");
+  steps_ = std::max(1, static_cast<int>(std::lround((duration_ + options_.settle_time) / options_.dt)));
+}
+
+Eigen::VectorXd ModulatedDs::controlTimes() const {
+  return Eigen::VectorXd::LinSpaced(steps_, 0.0, (steps_ - 1) * options_.dt);
+}
+
+double ModulatedDs::gamma(double t) const {
+  const double s = std::max((duration_ - t) / duration_, 0.0);
+  return s * s;
+}
+
+DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
+                            const Eigen::Ref<const Eigen::VectorXd>& start,
+                            const Eigen::Ref<const Eigen::VectorXd>& goal, DsWorkspace& ws,
+                            const ContactModel* contact, ContactWorkspace* contact_ws) const {
+  const int n = dim();
+  checkSize("ModulatedDs::run profile rows", n, profile.rows());
+  checkSize("ModulatedDs::run profile cols (steps)", steps_, profile.cols());
+  checkSize("ModulatedDs::run start", n, start.size());
+  checkSize("ModulatedDs::run goal", n, goal.size());
+  checkSize("ModulatedDs::run workspace steps", steps_, ws.traj.steps());
+  checkSize("ModulatedDs::run workspace dim", n, ws.vel.size());
+  checkArgument(contact == nullptr || contact_ws != nullptr,
+                "ModulatedDs::run: a contact model needs its workspace");
+
+  const double dt = options_.dt, alpha = options_.alpha, beta = options_.beta;
+  Trajectory& tr = ws.traj;
+  DsRunStats stats;
+  tr.t[0] = 0.0;
+  tr.q.col(0) = start;
+  tr.dq.col(0).setZero();
+  ws.vel.setZero();
+  if (contact) stats.min_clearance = contact->clearance(*contact_ws, start);
+
+  for (int k = 0; k < steps_; ++k) {
+    const double t = k * dt;
+    auto pos = tr.q.col(k);
+    if (options_.mode == DsMode::kModulated) {
+      const double g = gamma(t);
+      // cmd = (1 - g) (vel + dt alpha (-vel + beta (goal - pos))) + g profile
+      ws.cmd = (1.0 - g) * (ws.vel + (dt * alpha) * (beta * (goal - pos) - ws.vel)) +
+               g * profile.col(k);
+    } else {
+      ws.cmd = profile.col(k);
+    }
+    for (int i = 0; i < n; ++i) {
+      double qi = pos[i] + dt * limits_.factor(i, pos[i], ws.cmd[i]) * ws.cmd[i];
+      ws.next[i] = std::min(limits_.upper[i], std::max(limits_.lower[i], qi));
+    }
+    if (contact) {
+      StepContact info;
+      const double s = contact->step(*contact_ws, pos, ws.next, info);
+      if (s < 1.0) ws.next = pos + s * (ws.next - pos);
+      if (info.contact) {
+        if (!stats.contact) stats.first_contact_step = k;
+        stats.contact = true;
+        ++stats.contact_steps;
+        stats.penetration_sum += info.penetration;
+      }
+      stats.min_clearance = std::min(stats.min_clearance, info.clearance);
+    }
+    tr.t[k + 1] = (k + 1) * dt;
+    tr.q.col(k + 1) = ws.next;
+    ws.vel = (ws.next - pos) / dt;
+    tr.dq.col(k + 1) = ws.vel;
+  }
+  return stats;
+}
+
+}  // namespace imitate
