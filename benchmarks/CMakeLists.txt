@@ -1,1 +1,9 @@
+find_package(benchmark CONFIG REQUIRED)
 
+# imitate_add_benchmark(<name> SOURCES <file>... LIBS <target>...)
+function(imitate_add_benchmark name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
+  imitate_warnings(${name})
+endfunction()

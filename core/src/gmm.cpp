@@ -205,7 +205,8 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
     for (int j = 0; j < m; ++j) {
       const double lse = logSumExp(logp.col(j));
       ll += lse;
-      resp.col(j) = (logp.col(j).array() - lse).exp();
+      // Clamped so far-away samples give 0-ish weights, not denormals (which slow EM ~10x).
+      resp.col(j) = (logp.col(j).array() - lse).max(-700.0).exp();
     }
     rep.log_likelihood.push_back(ll);
     rep.iterations = it + 1;

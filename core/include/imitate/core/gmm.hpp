@@ -19,7 +19,7 @@ struct GmmFitOptions {
   int components = 6;                   ///< K, number of Gaussians
   GmmInit init = GmmInit::kTimeSlices;  ///< initialisation
   int max_iterations = 500;             ///< EM iterations at most
-  double tolerance = 1e-9;              ///< stop when the log-likelihood per sample gains less
+  double tolerance = 1e-6;              ///< stop when the log-likelihood per sample gains less
   /// Covariance regulariser: this fraction of each dimension's data variance is added to the
   /// diagonal of every covariance after each M-step (scale-free; 0 disables it).
   double regularization = 1e-4;

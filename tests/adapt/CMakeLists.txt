@@ -1,0 +1,1 @@
+# tests for imitate::adapt (one file per unit)

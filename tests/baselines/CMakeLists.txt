@@ -1,0 +1,1 @@
+# tests for imitate::baselines (one file per unit)

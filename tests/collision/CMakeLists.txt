@@ -1,0 +1,1 @@
+# tests for imitate::collision (one file per unit)

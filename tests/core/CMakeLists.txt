@@ -1,0 +1,1 @@
+# tests for imitate::core (one file per unit)

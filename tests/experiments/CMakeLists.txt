@@ -1,0 +1,1 @@
+# tests for imitate::experiments (one file per unit)
