@@ -7,3 +7,5 @@ function(imitate_add_benchmark name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
   imitate_warnings(${name})
 endfunction()
+
+imitate_add_benchmark(bench_core SOURCES bench_core.cpp LIBS imitate::core)

@@ -11,5 +11,9 @@ imitate_add_library(core
     src/gmr.cpp
     src/velocity_model.cpp
     src/modulated_ds.cpp
+    src/trajectory_io.cpp
+    src/default_model.cpp
+    src/reward.cpp
+    src/problem.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -165,6 +165,8 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
   }
 
   std::vector<Component> comps(K);
+  // Scratch reused across iterations: fresh D x M buffers per call cost page faults.
+  Eigen::MatrixXd centred(d, m), weighted(d, m);
   auto mstep = [&]() {
     const Eigen::VectorXd nk = resp.rowwise().sum();
     for (int k = 0; k < K; ++k) {
@@ -179,8 +181,10 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
       }
       c.prior = nk[k] / m;
       c.mean = data * resp.row(k).transpose() / nk[k];
-      const Eigen::MatrixXd centred = data.colwise() - c.mean;
-      c.covariance = (centred * resp.row(k).asDiagonal() * centred.transpose()) / nk[k];
+      centred = data.colwise() - c.mean;
+      weighted = centred.array().rowwise() * resp.row(k).array();
+      c.covariance.noalias() = weighted * centred.transpose();
+      c.covariance /= nk[k];
       c.covariance.diagonal() += reg;
     }
     double total = 0.0;
@@ -197,9 +201,9 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
     // E-step with log-sum-exp, batched per component; the log-likelihood of the current model
     // comes for free.
     for (int k = 0; k < K; ++k) {
-      const Eigen::MatrixXd z =
-          model.chol_[k].matrixL().solve(data.colwise() - model.components_[k].mean);
-      logp.row(k) = (model.log_norm_[k] - 0.5 * z.colwise().squaredNorm().array()).matrix();
+      centred = data.colwise() - model.components_[k].mean;
+      model.chol_[k].matrixL().solveInPlace(centred);
+      logp.row(k) = (model.log_norm_[k] - 0.5 * centred.colwise().squaredNorm().array()).matrix();
     }
     double ll = 0.0;
     for (int j = 0; j < m; ++j) {
