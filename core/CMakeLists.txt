@@ -15,5 +15,6 @@ imitate_add_library(core
     src/default_model.cpp
     src/reward.cpp
     src/problem.cpp
+    src/method.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

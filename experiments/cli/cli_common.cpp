@@ -1,0 +1,176 @@
+#include "cli_common.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "imitate/core/error.hpp"
+
+namespace imitate::cli {
+
+namespace {
+double toNumber(const std::string& s, const std::string& what) {
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || end != s.c_str() + s.size())
+    throw InputError(what + ": '" + s + "' is not a number");
+  if (!std::isfinite(v)) throw InputError(what + ": '" + s + "' is not finite");
+  return v;
+}
+}  // namespace
+
+Eigen::VectorXd parseVector(const std::string& text, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto b = item.find_first_not_of(" \t"), e = item.find_last_not_of(" \t");
+    v.push_back(toNumber(b == std::string::npos ? "" : item.substr(b, e - b + 1), what));
+  }
+  if (v.empty()) throw InputError(what + ": empty vector");
+  return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+Eigen::VectorXd parseTimeGrid(const std::string& text) {
+  std::vector<std::string> parts;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ':')) parts.push_back(item);
+  if (parts.size() != 3) throw InputError("--times: expected a:b:n, got '" + text + "'");
+  const double a = toNumber(parts[0], "--times start"), b = toNumber(parts[1], "--times end");
+  const double n = toNumber(parts[2], "--times count");
+  if (n < 1 || n != std::floor(n) || n > 1e7)
+    throw InputError("--times: the count must be a positive integer, got '" + parts[2] + "'");
+  if (n == 1) return Eigen::VectorXd::Constant(1, a);
+  return Eigen::VectorXd::LinSpaced(static_cast<Eigen::Index>(n), a, b);
+}
+
+Eigen::VectorXd readTimesFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open times file");
+  std::vector<double> v;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::string first = line.substr(0, line.find(','));
+    const auto b = first.find_first_not_of(" \t"), e = first.find_last_not_of(" \t");
+    first = first.substr(b, e - b + 1);
+    if (v.empty() && lineno == 1 && first == "t") continue;
+    v.push_back(toNumber(first, path + ":" + std::to_string(lineno)));
+  }
+  if (v.empty()) throw InputError(path + ": no times");
+  return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+nlohmann::json toJson(const Eigen::VectorXd& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+void printJson(const nlohmann::json& j) {
+  std::cout << j.dump() << std::endl;
+}
+
+void addCommand(CLI::App& app, CLI::App* sub, std::function<void()> run) {
+  (void)app;
+  const std::string name = sub->get_name();
+  sub->callback([name, run]() {
+    try {
+      run();
+    } catch (const InputError& e) {
+      std::cerr << "imitate " << name << ": error: " << e.what() << std::endl;
+      std::exit(1);
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "imitate " << name << ": error: " << e.what() << std::endl;
+      std::exit(1);
+    } catch (const std::exception& e) {
+      std::cerr << "imitate " << name << ": error: " << e.what() << std::endl;
+      std::exit(1);
+    }
+  });
+}
+
+}  // namespace imitate::cli
+
+namespace imitate::cli {
+
+void ProblemFlags::add(CLI::App* sub, bool allow_no_arm) {
+  sub->add_option("--scene", scene, "Scene YAML (default: the built-in paper scene)");
+  sub->add_option("--model", model,
+                  "Model JSON (default: learned from the default synthetic demonstrations)");
+  auto* si = sub->add_option("--start-index", start_index,
+                             "1-based start of the scene (1 = lowest of the paper's 23)");
+  auto* sq = sub->add_option("--start", start, "Start posture q0,q1,... [rad] (use --start=...)");
+  si->excludes(sq);
+  sub->add_option("--goal", goal, "Goal posture [rad] (default: IK of the scene's target)");
+  sub->add_option("--contact", contact,
+                  "Contact model: block (the obstacle stops the arm, as in the paper), penalty "
+                  "(passes through, penalised), ghost (clearance only) or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"block", "penalty", "ghost", "none"}));
+  sub->add_option("--mode", mode,
+                  "modulated: the paper's DS; profile-only: the profile commanded directly "
+                  "(the 'RL without the DS' ablation)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"modulated", "profile-only"}));
+  if (allow_no_arm)
+    sub->add_flag("--no-arm", no_arm,
+                  "Run the pure DS in the model's own space (needs --model, --start, --goal)");
+  sub->add_option("--dt", dt, "Control step [s]")->capture_default_str();
+  sub->add_option("--settle", settle, "Horizon beyond the demonstrated duration T [s]")
+      ->capture_default_str();
+  sub->add_option("--alpha", alpha, "DS damping gain [1/s]")->capture_default_str();
+  sub->add_option("--beta", beta, "DS stiffness gain [1/s]")->capture_default_str();
+  sub->add_option("--epsilon", epsilon, "Success: final joint distance below this [rad]")
+      ->capture_default_str();
+  sub->add_option("--c1", c1, "Reward weight of the deviation from the first profile")
+      ->capture_default_str();
+  sub->add_option("--c2", c2, "Reward weight of the final distance to the goal")
+      ->capture_default_str();
+  sub->add_option("--c3", c3, "Reward weight of penetration depth (penalty contact)")
+      ->capture_default_str();
+}
+
+ProblemSetup ProblemFlags::toSetup() const {
+  ProblemSetup s;
+  s.scene_path = scene;
+  s.model_path = model;
+  s.start_index = start_index;
+  if (!start.empty()) s.start = parseVector(start, "--start");
+  if (!goal.empty()) s.goal = parseVector(goal, "--goal");
+  s.contact = contact;
+  s.use_arm = !no_arm;
+  s.options.ds.dt = dt;
+  s.options.ds.settle_time = settle;
+  s.options.ds.alpha = alpha;
+  s.options.ds.beta = beta;
+  s.options.ds.mode = mode == "profile-only" ? DsMode::kProfileOnly : DsMode::kModulated;
+  s.options.success_epsilon = epsilon;
+  s.options.reward.c1 = c1;
+  s.options.reward.c2 = c2;
+  s.options.reward.c3 = c3;
+  std::string why;
+  if (!s.options.isValid(&why)) throw InputError(why);
+  return s;
+}
+
+nlohmann::json rolloutJson(const Rollout& r) {
+  nlohmann::json j;
+  j["final_distance"] = r.final_distance;
+  j["success"] = r.success;
+  j["steps"] = r.traj.steps();
+  j["collided"] = r.collided;
+  j["min_clearance"] =
+      std::isfinite(r.min_clearance) ? nlohmann::json(r.min_clearance) : nlohmann::json(nullptr);
+  j["reward"] = r.reward.total;
+  j["reward_parts"] = {{"deviation", r.reward.deviation},
+                       {"final_distance", r.reward.final_distance},
+                       {"penetration", r.reward.penetration}};
+  return j;
+}
+
+}  // namespace imitate::cli

@@ -1,0 +1,59 @@
+// Pieces every `imitate` subcommand shares: parsing of vectors and time grids, JSON output, and
+// the model/task resolution rules.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "imitate/core/velocity_model.hpp"
+
+namespace imitate::cli {
+
+/// "a,b,c" -> vector; throws InputError naming `what` on a bad number.
+Eigen::VectorXd parseVector(const std::string& text, const std::string& what);
+/// "a:b:n" -> n equally spaced times from a to b.
+Eigen::VectorXd parseTimeGrid(const std::string& text);
+/// One time per line (or a CSV whose first column is t, with an optional header).
+Eigen::VectorXd readTimesFile(const std::string& path);
+
+nlohmann::json toJson(const Eigen::VectorXd& v);
+/// Prints the JSON document on stdout (one line, then a newline) and flushes.
+void printJson(const nlohmann::json& j);
+
+/// Registers a subcommand's callback; errors inside become "imitate <name>: error: ..." on stderr
+/// and exit code 1 (the CLI11 usage errors keep their own codes).
+void addCommand(CLI::App& app, CLI::App* sub, std::function<void()> run);
+
+void registerPipelineCommands(CLI::App& app);
+
+}  // namespace imitate::cli
+
+#include "imitate/experiments/problem_setup.hpp"
+
+namespace imitate::cli {
+
+/// Flags shared by every command that builds a Problem (reproduce, adapt, problem, evaluate).
+struct ProblemFlags {
+  std::string scene, model, start, goal, contact = "block", mode = "modulated";
+  int start_index = 0;
+  bool no_arm = false;
+  double dt = DsOptions{}.dt, settle = DsOptions{}.settle_time, alpha = DsOptions{}.alpha,
+         beta = DsOptions{}.beta;
+  double epsilon = ProblemOptions{}.success_epsilon;
+  double c1 = RewardOptions{}.c1, c2 = RewardOptions{}.c2, c3 = RewardOptions{}.c3;
+
+  /// Registers the flags on `sub`. `contact_choices` lists the accepted contact models.
+  void add(CLI::App* sub, bool allow_no_arm = true);
+  ProblemSetup toSetup() const;
+};
+
+/// The JSON object of a rollout's outcome: final_distance, success, steps, collided,
+/// min_clearance (null when unknown), reward and its parts.
+nlohmann::json rolloutJson(const Rollout& r);
+
+void registerRolloutCommands(CLI::App& app);
+
+}  // namespace imitate::cli

@@ -1,0 +1,45 @@
+// Turns the flags shared by `reproduce`, `adapt`, `problem`, `evaluate` and the experiment
+// harness (scene, model, start, goal, contact, options) into a ready Problem.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "imitate/core/default_model.hpp"
+#include "imitate/core/problem.hpp"
+
+namespace imitate {
+
+struct Scene;
+
+struct ProblemSetup {
+  std::string scene_path;   ///< YAML scene; empty: the built-in default (the paper's setting)
+  std::string model_path;   ///< JSON model; empty: learned from the default demonstrations
+  DefaultModelOptions default_model;    ///< how the default model is learned
+  int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
+  std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
+  std::optional<Eigen::VectorXd> goal;  ///< explicit goal posture [rad]; default: IK of target
+  std::string contact = "block";        ///< block | penalty | ghost | none
+  bool use_arm = true;      ///< false: the pure DS in the model's own space, no scene
+  ProblemOptions options;
+};
+
+struct ResolvedProblem {
+  std::shared_ptr<const Scene> scene;      ///< null for the pure DS
+  std::shared_ptr<const Problem> problem;
+  std::string model_source;                ///< the file, or "default"
+  std::string scene_source;                ///< the file, or "default"
+};
+
+/// Throws InputError naming the flag or file at fault.
+ResolvedProblem resolveProblem(const ProblemSetup& setup);
+
+/// The scene from a file, or the built-in default when `path` is empty.
+std::shared_ptr<const Scene> resolveScene(const std::string& path);
+/// The model from a file, or the default one learned for `scene` (deterministic).
+VelocityModel resolveModel(const std::string& path, const Scene& scene,
+                           const DefaultModelOptions& options);
+
+}  // namespace imitate

@@ -1,0 +1,84 @@
+#include "imitate/experiments/problem_setup.hpp"
+
+#include "imitate/collision/scene.hpp"
+#include "imitate/collision/scene_contact.hpp"
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+std::shared_ptr<const Scene> resolveScene(const std::string& path) {
+  if (path.empty()) return std::make_shared<const Scene>(Scene::paperDefault());
+  return std::make_shared<const Scene>(loadScene(path));
+}
+
+VelocityModel resolveModel(const std::string& path, const Scene& scene,
+                           const DefaultModelOptions& options) {
+  if (!path.empty()) return loadVelocityModel(path);
+  return learnDefaultModel(scene.arm, scene.task, options);
+}
+
+ResolvedProblem resolveProblem(const ProblemSetup& s) {
+  ResolvedProblem out;
+  out.model_source = s.model_path.empty() ? "default" : s.model_path;
+  out.scene_source = s.scene_path.empty() ? "default" : s.scene_path;
+  if (!s.use_arm) {
+    if (s.model_path.empty()) throw InputError("the pure DS (no arm) needs --model");
+    if (!s.start || !s.goal) throw InputError("the pure DS (no arm) needs --start and --goal");
+    VelocityModel model = loadVelocityModel(s.model_path);
+    const int n = model.outputDim();
+    if (s.start->size() != n)
+      throw InputError("--start: expected " + std::to_string(n) + " values (the model's output "
+                       "dimension), got " + std::to_string(s.start->size()));
+    if (s.goal->size() != n)
+      throw InputError("--goal: expected " + std::to_string(n) + " values, got " +
+                       std::to_string(s.goal->size()));
+    out.problem = std::make_shared<const Problem>(nullptr, std::move(model), s.options, *s.start,
+                                                  *s.goal, nullptr);
+    return out;
+  }
+  out.scene = resolveScene(s.scene_path);
+  const Scene& scene = *out.scene;
+  VelocityModel model = resolveModel(s.model_path, scene, s.default_model);
+  const int n = scene.arm.dof();
+  if (model.outputDim() != n)
+    throw InputError(out.model_source + ": the model has " + std::to_string(model.outputDim()) +
+                     " outputs but the arm has " + std::to_string(n) +
+                     " joints (for the pure DS pass --start and --goal with --no-arm)");
+  Eigen::VectorXd start, goal;
+  if (s.start) {
+    if (s.start_index > 0) throw InputError("give either --start-index or --start, not both");
+    if (s.start->size() != n)
+      throw InputError("--start: expected " + std::to_string(n) + " joint values, got " +
+                       std::to_string(s.start->size()));
+    start = *s.start;
+  } else {
+    if (s.start_index <= 0) throw InputError("give --start-index i (1-based) or --start q0,q1,...");
+    const int count = scene.task.startCount();
+    if (s.start_index > count)
+      throw InputError("--start-index " + std::to_string(s.start_index) + " is out of range: the "
+                       "scene has " + std::to_string(count) + " starts (1.." +
+                       std::to_string(count) + ")");
+    start = scene.task.startPostures(scene.arm)[s.start_index - 1];
+  }
+  if (s.goal) {
+    if (s.goal->size() != n)
+      throw InputError("--goal: expected " + std::to_string(n) + " joint values, got " +
+                       std::to_string(s.goal->size()));
+    goal = *s.goal;
+  } else {
+    goal = scene.task.goalPosture(scene.arm);
+  }
+  std::shared_ptr<const ContactModel> contact;
+  if (s.contact != "none") {
+    ContactOptions co;
+    co.mode = parseContactMode(s.contact);
+    contact = std::make_shared<const SceneContactModel>(
+        std::make_shared<const CollisionWorld>(scene), co);
+  }
+  auto arm = std::make_shared<const ArmModel>(scene.arm);
+  out.problem = std::make_shared<const Problem>(arm, std::move(model), s.options, start, goal,
+                                                contact);
+  return out;
+}
+
+}  // namespace imitate
