@@ -7,6 +7,7 @@ endif()
 imitate_add_library(experiments
   SOURCES
     src/problem_setup.cpp
+    src/method_registry.cpp
   PUBLIC_DEPS imitate::core imitate::collision imitate::adapt imitate::baselines
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
@@ -14,7 +15,8 @@ add_executable(imitate
   cli/main.cpp
   cli/cli_common.cpp
   cli/cmd_pipeline.cpp
-  cli/cmd_rollout.cpp)
+  cli/cmd_rollout.cpp
+  cli/cmd_adapt.cpp)
 target_link_libraries(imitate PRIVATE imitate::experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
 imitate_warnings(imitate)
 install(TARGETS imitate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

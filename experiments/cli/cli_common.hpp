@@ -55,5 +55,6 @@ struct ProblemFlags {
 nlohmann::json rolloutJson(const Rollout& r);
 
 void registerRolloutCommands(CLI::App& app);
+void registerAdaptCommand(CLI::App& app);
 
 }  // namespace imitate::cli

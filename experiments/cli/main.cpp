@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "imitate 0.1.0");
   imitate::cli::registerPipelineCommands(app);
   imitate::cli::registerRolloutCommands(app);
+  imitate::cli::registerAdaptCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }
