@@ -67,9 +67,18 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
   ws.vel.setZero();
   if (contact) stats.min_clearance = contact->clearance(*contact_ws, start);
 
+  const bool stick = contact && contact->blocks() && options_.stop_at_contact;
+  bool stuck = false;
   for (int k = 0; k < steps_; ++k) {
     const double t = k * dt;
     auto pos = tr.q.col(k);
+    if (stuck) {
+      // Held at the contact posture: no motion, nothing new to check.
+      tr.t[k + 1] = (k + 1) * dt;
+      tr.q.col(k + 1) = pos;
+      tr.dq.col(k + 1).setZero();
+      continue;
+    }
     if (options_.mode == DsMode::kModulated) {
       const double g = gamma(t);
       // cmd = (1 - g) (vel + dt alpha (-vel + beta (goal - pos))) + g profile
@@ -91,6 +100,7 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
         stats.contact = true;
         ++stats.contact_steps;
         stats.penetration_sum += info.penetration;
+        if (stick) stuck = true;
       }
       stats.min_clearance = std::min(stats.min_clearance, info.clearance);
     }

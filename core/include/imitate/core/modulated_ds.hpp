@@ -29,6 +29,11 @@ struct DsOptions {
   double alpha = 8.0;         ///< damping gain [1/s] (alpha dt <= 1)
   double beta = 2.0;          ///< stiffness gain [1/s]; beta = alpha / 4 is critical damping
   DsMode mode = DsMode::kModulated;
+  /// With a blocking contact model, the arm stays where the first contact stopped it for the
+  /// rest of the rollout: the obstacle stops the arm, and the reward's final-distance term is
+  /// what punishes the collision (DESIGN.md). false: later steps that are free are taken again,
+  /// so the arm can slide off the obstacle.
+  bool stop_at_contact = true;
   bool isValid(std::string* error) const;
 };
 
