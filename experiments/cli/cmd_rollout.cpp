@@ -7,6 +7,7 @@
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/trajectory_io.hpp"
+#include "imitate/experiments/problem_setup.hpp"
 
 namespace imitate::cli {
 
@@ -44,6 +45,66 @@ void registerRolloutCommands(CLI::App& app) {
       j["start"] = toJson(rp.problem->start());
       j["goal"] = toJson(rp.problem->goal());
       printJson(j);
+    });
+  }
+  {
+    auto a = std::make_shared<CheckArgs>();
+    auto* sub = app.add_subcommand(
+        "check",
+        "Collision check of one posture: JSON with collision, signed distance (negative: "
+        "penetration depth), the nearest link and obstacle, each link capsule's world endpoints "
+        "and radius, and the hand position.");
+    sub->add_option("--scene", a->scene, "Scene YAML (default: the built-in paper scene)");
+    sub->add_option("--q", a->q, "Posture q0,q1,... [rad] (use --q=... for negative values)")
+        ->required();
+    addCommand(app, sub, [a]() {
+      auto scene = resolveScene(a->scene);
+      const Eigen::VectorXd q = parseVector(a->q, "--q");
+      if (q.size() != scene->arm.dof())
+        throw InputError("--q: expected " + std::to_string(scene->arm.dof()) +
+                         " joint values, got " + std::to_string(q.size()));
+      const CollisionWorld world(*scene);
+      auto ws = world.makeWorkspace();
+      const DistanceResult d = world.distance(q, ws);
+      nlohmann::json j;
+      j["collision"] = world.collides(q, ws);
+      j["distance"] = std::isfinite(d.distance) ? nlohmann::json(d.distance) : nlohmann::json(nullptr);
+      if (d.link >= 0 && d.obstacle >= 0)
+        j["nearest"] = {{"link", std::string(d.link_name)},
+                        {"obstacle", std::string(d.obstacle_name)}};
+      else
+        j["nearest"] = nullptr;
+      nlohmann::json links = nlohmann::json::array();
+      for (const auto& l : d.links) {
+        links.push_back({{"name", std::string(l.name)},
+                         {"a", {l.a.x(), l.a.y(), l.a.z()}},
+                         {"b", {l.b.x(), l.b.y(), l.b.z()}},
+                         {"radius", l.radius},
+                         {"distance", std::isfinite(l.distance) ? nlohmann::json(l.distance)
+                                                                : nlohmann::json(nullptr)}});
+      }
+      j["links"] = links;
+      const Eigen::Vector3d hand = scene->arm.handPosition(q);
+      j["hand"] = {hand.x(), hand.y(), hand.z()};
+      printJson(j);
+    });
+  }
+  {
+    auto a = std::make_shared<SceneArgs>();
+    auto* sub = app.add_subcommand(
+        "scene",
+        "Write the resolved scene as JSON: obstacles, target, starts as joint vectors, goal "
+        "posture and the arm geometry.");
+    sub->add_option("--scene", a->scene, "Scene YAML (default: the built-in paper scene)");
+    sub->add_option("--out", a->out, "Output JSON")->required();
+    addCommand(app, sub, [a]() {
+      auto scene = resolveScene(a->scene);
+      std::ofstream out(a->out);
+      if (!out) throw InputError(a->out + ": cannot open for writing");
+      out << sceneToJson(*scene) << '\n';
+      if (!out) throw InputError(a->out + ": write failed");
+      printJson({{"obstacles", scene->allObstacles().size()},
+                 {"starts", scene->task.startCount()}, {"out", a->out}});
     });
   }
 }
