@@ -13,7 +13,7 @@ function(imitate_add_test name)
     IMITATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMITATE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   imitate_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 add_subdirectory(core)

@@ -127,27 +127,53 @@ double ArmModel::solveIkFrom(const Eigen::Vector3d& target,
   const int n = dof();
   ArmData data(*this);
   q = seed.cwiseMax(limits_.lower).cwiseMin(limits_.upper);
-  double residual = std::numeric_limits<double>::infinity();
-  const double lambda2 = options.damping * options.damping;
-  for (int it = 0; it < options.max_iterations; ++it) {
-    computeJacobian(q, data);
-    const Eigen::Vector3d err = target - data.points.col(n);
-    residual = err.norm();
-    if (residual < options.tolerance) break;
-    const Eigen::Matrix<double, 3, Eigen::Dynamic> J = data.jacobian.topRows<3>();
-    const Eigen::Matrix3d JJt = J * J.transpose() + lambda2 * Eigen::Matrix3d::Identity();
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(JJt);
-    Eigen::VectorXd dq = J.transpose() * ldlt.solve(err);
-    // Secondary task: stay near the rest posture, projected into the (damped) null space.
-    // The projector uses the undamped pseudo-inverse: with the damped one the secondary task
-    // leaks into the primary and IK settles short of the target.
-    const Eigen::Matrix3d JJt0 = J * J.transpose() + 1e-12 * Eigen::Matrix3d::Identity();
-    const Eigen::MatrixXd Jpinv = J.transpose() * JJt0.ldlt().solve(Eigen::Matrix3d::Identity());
-    const Eigen::MatrixXd N = Eigen::MatrixXd::Identity(n, n) - Jpinv * J;
-    dq += options.nullspace_gain * N * (rest - q);
-    const double step = dq.cwiseAbs().maxCoeff();
-    if (step > options.max_step) dq *= options.max_step / step;
-    q = (q + dq).cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J(3, n);
+  Eigen::VectorXd dq(n);
+  // Phase 0 follows the null-space pull toward `rest`; phase 1 polishes without it, in case
+  // the pull and a joint limit together stalled phase 0 short of the target.
+  for (int phase = 0; phase < 2; ++phase) {
+    const double gain = phase == 0 ? options.nullspace_gain : 0.0;
+    for (int it = 0; it < options.max_iterations; ++it) {
+      computeJacobian(q, data);
+      const Eigen::Vector3d err = target - data.points.col(n);
+      const double residual = err.norm();
+      if (residual < options.tolerance) return residual;
+      // Damping that fades with the error: robust far away, quadratic convergence close in.
+      const double lambda = options.damping * std::min(1.0, residual / 0.01) + 1e-6;
+      J = data.jacobian.topRows<3>();
+      std::vector<bool> locked(n, false);
+      // Active set: a joint at a limit whose step would push it further out is removed from
+      // the solve (its column zeroed), so the other joints take over instead of stalling.
+      for (int pass = 0; pass < 2; ++pass) {
+        const Eigen::Matrix3d JJt = J * J.transpose() + lambda * lambda * Eigen::Matrix3d::Identity();
+        const Eigen::LDLT<Eigen::Matrix3d> ldlt(JJt);
+        dq = J.transpose() * ldlt.solve(err);
+        // The projector uses the undamped pseudo-inverse: with the damped one the secondary
+        // task leaks into the primary and IK settles short of the target.
+        const Eigen::Matrix3d JJt0 = J * J.transpose() + 1e-12 * Eigen::Matrix3d::Identity();
+        const Eigen::MatrixXd Jpinv = J.transpose() * JJt0.ldlt().solve(Eigen::Matrix3d::Identity());
+        Eigen::VectorXd pull = gain * (rest - q);
+        for (int i = 0; i < n; ++i)
+          if (locked[i]) pull[i] = 0.0;
+        dq += (Eigen::MatrixXd::Identity(n, n) - Jpinv * J) * pull;
+        bool changed = false;
+        for (int i = 0; i < n; ++i) {
+          const bool at_low = q[i] <= limits_.lower[i] + 1e-12 && dq[i] < 0.0;
+          const bool at_high = q[i] >= limits_.upper[i] - 1e-12 && dq[i] > 0.0;
+          if ((at_low || at_high) && !locked[i]) {
+            locked[i] = true;
+            J.col(i).setZero();
+            changed = true;
+          }
+        }
+        if (!changed) break;
+      }
+      for (int i = 0; i < n; ++i)
+        if (locked[i]) dq[i] = 0.0;
+      const double step = dq.cwiseAbs().maxCoeff();
+      if (step > options.max_step) dq *= options.max_step / step;
+      q = (q + dq).cwiseMax(limits_.lower).cwiseMin(limits_.upper);
+    }
   }
   forwardKinematics(q, data);
   return (target - data.points.col(n)).norm();

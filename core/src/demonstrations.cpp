@@ -58,10 +58,11 @@ std::vector<std::string> splitCsv(const std::string& line) {
 
 double parseNumber(const std::string& field, const std::string& where, const std::string& column) {
   if (field.empty()) throw InputError(where + ": field '" + column + "' is empty");
-  errno = 0;
+  // No errno check: underflow (subnormals the writer produces) is fine, overflow gives inf,
+  // which the finiteness check rejects.
   char* end = nullptr;
   const double v = std::strtod(field.c_str(), &end);
-  if (end != field.c_str() + field.size() || errno == ERANGE)
+  if (end != field.c_str() + field.size())
     throw InputError(where + ": field '" + column + "' is not a number: '" + field + "'");
   if (!std::isfinite(v))
     throw InputError(where + ": field '" + column + "' is not finite: '" + field + "'");

@@ -54,7 +54,7 @@ Gmm::Gmm(std::vector<Component> components) : components_(std::move(components))
   for (size_t k = 0; k < components_.size(); ++k) {
     auto& c = components_[k];
     c.prior /= total;
-    c.covariance = 0.5 * (c.covariance + c.covariance.transpose());
+    c.covariance = (0.5 * (c.covariance + c.covariance.transpose())).eval();
     chol_.emplace_back(c.covariance);
     checkArgument(chol_.back().info() == Eigen::Success,
                   "Gmm component " + std::to_string(k) + ": covariance is not positive definite");

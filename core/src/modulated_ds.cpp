@@ -84,8 +84,11 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
       // cmd = (1 - g) (vel + dt alpha (-vel + beta (goal - pos))) + g profile
       ws.cmd = (1.0 - g) * (ws.vel + (dt * alpha) * (beta * (goal - pos) - ws.vel)) +
                g * profile.col(k);
-    } else {
+    } else if (t < duration_) {
       ws.cmd = profile.col(k);
+    } else {
+      // Beyond T the GMR only extrapolates: the profile-only ablation stops there.
+      ws.cmd.setZero();
     }
     for (int i = 0; i < n; ++i) {
       double qi = pos[i] + dt * limits_.factor(i, pos[i], ws.cmd[i]) * ws.cmd[i];

@@ -99,6 +99,12 @@ std::vector<std::string> Problem::parameterNames() const {
   return names;
 }
 
+void Problem::parameterBounds(double radius, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
+  checkArgument(radius > 0.0 && std::isfinite(radius), "Problem::parameterBounds: radius must be > 0");
+  lower = initial_.array() - radius;
+  upper = initial_.array() + radius;
+}
+
 std::unique_ptr<ProblemWorkspace> Problem::makeWorkspace() const {
   return std::make_unique<ProblemWorkspace>(*this);
 }

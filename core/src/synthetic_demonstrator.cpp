@@ -73,7 +73,13 @@ DemoSet synthesizeDemonstrations(const ArmModel& arm, const ReachingTask& task,
   const Eigen::Vector3d start_mid = 0.5 * (line.front() + line.back());
   for (int d = 0; d < options.count; ++d) {
     Eigen::Vector3d start, target;
-    for (int i = 0; i < 3; ++i) start[i] = start_mid[i] + rng.uniform(-1, 1) * options.start_spread[i];
+    // Starts are redrawn until reachable (the start box may poke out of the arm's shell).
+    for (int attempt = 0;; ++attempt) {
+      for (int i = 0; i < 3; ++i)
+        start[i] = start_mid[i] + rng.uniform(-1, 1) * options.start_spread[i];
+      const double dist = (start - arm.base().translation()).norm();
+      if (dist < 0.97 * arm.reach() || attempt >= 100) break;
+    }
     for (int i = 0; i < 3; ++i) target[i] = task.target[i] + rng.uniform(-1, 1) * options.target_spread[i];
     const double duration = options.duration + rng.uniform(-1, 1) * options.duration_spread;
     const int m = static_cast<int>(std::lround(duration * options.sample_rate)) + 1;

@@ -20,7 +20,7 @@ namespace imitate {
 
 enum class DsMode {
   kModulated,    ///< the paper's system: DS + modulation by the profile
-  kProfileOnly,  ///< ablation "RL without the DS": the profile is commanded directly
+  kProfileOnly,  ///< ablation "RL without the DS": the profile is commanded directly (0 from T on)
 };
 
 struct DsOptions {

@@ -85,6 +85,13 @@ class Problem {
 
   std::unique_ptr<ProblemWorkspace> makeWorkspace() const;
 
+  /// The suggested search box: initial parameters +- radius [rad/s], the same box the solver
+  /// baselines use.
+  void parameterBounds(double radius, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// The default exploration covariance of Gaussian k's velocity mean: the GMM's conditional
+  /// velocity covariance of component k, S_k,vv - S_k,vt S_k,t^-1 S_k,tv [(rad/s)^2], n x n.
+  const Eigen::MatrixXd& explorationCovariance(int k) const { return gmr_.conditionalCovariance(k); }
+
   /// The profile (n x N) of parameters `params` (dim K n). Allocation-free.
   void profile(const Eigen::Ref<const Eigen::VectorXd>& params,
                Eigen::Ref<Eigen::MatrixXd> out) const;
