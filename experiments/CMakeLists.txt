@@ -8,6 +8,7 @@ imitate_add_library(experiments
   SOURCES
     src/problem_setup.cpp
     src/method_registry.cpp
+    src/problem_description.cpp
   PUBLIC_DEPS imitate::core imitate::collision imitate::adapt imitate::baselines
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
@@ -16,8 +17,9 @@ add_executable(imitate
   cli/cli_common.cpp
   cli/cmd_pipeline.cpp
   cli/cmd_rollout.cpp
-  cli/cmd_adapt.cpp)
-target_link_libraries(imitate PRIVATE imitate::experiments CLI11::CLI11 nlohmann_json::nlohmann_json)
+  cli/cmd_adapt.cpp
+  cli/cmd_problem.cpp)
+target_link_libraries(imitate PRIVATE imitate::experiments CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 imitate_warnings(imitate)
 install(TARGETS imitate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES specs/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate OPTIONAL)

@@ -56,5 +56,6 @@ nlohmann::json rolloutJson(const Rollout& r);
 
 void registerRolloutCommands(CLI::App& app);
 void registerAdaptCommand(CLI::App& app);
+void registerProblemCommands(CLI::App& app);
 
 }  // namespace imitate::cli

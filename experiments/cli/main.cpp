@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   imitate::cli::registerPipelineCommands(app);
   imitate::cli::registerRolloutCommands(app);
   imitate::cli::registerAdaptCommand(app);
+  imitate::cli::registerProblemCommands(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -6,6 +6,19 @@
 
 namespace imitate {
 
+namespace {
+std::shared_ptr<const Scene> sceneFor(const ProblemSetup& s) {
+  if (!s.scene_yaml.empty()) return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene"));
+  return resolveScene(s.scene_path);
+}
+VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
+  if (!s.model_json.empty()) return velocityModelFromJson(s.model_json, "embedded model");
+  if (!s.model_path.empty()) return loadVelocityModel(s.model_path);
+  if (!scene) throw InputError("the pure DS (no arm) needs --model");
+  return learnDefaultModel(scene->arm, scene->task, s.default_model);
+}
+}  // namespace
+
 std::shared_ptr<const Scene> resolveScene(const std::string& path) {
   if (path.empty()) return std::make_shared<const Scene>(Scene::paperDefault());
   return std::make_shared<const Scene>(loadScene(path));
@@ -22,9 +35,8 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
   out.model_source = s.model_path.empty() ? "default" : s.model_path;
   out.scene_source = s.scene_path.empty() ? "default" : s.scene_path;
   if (!s.use_arm) {
-    if (s.model_path.empty()) throw InputError("the pure DS (no arm) needs --model");
     if (!s.start || !s.goal) throw InputError("the pure DS (no arm) needs --start and --goal");
-    VelocityModel model = loadVelocityModel(s.model_path);
+    VelocityModel model = modelFor(s, nullptr);
     const int n = model.outputDim();
     if (s.start->size() != n)
       throw InputError("--start: expected " + std::to_string(n) + " values (the model's output "
@@ -36,9 +48,9 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
                                                   *s.goal, nullptr);
     return out;
   }
-  out.scene = resolveScene(s.scene_path);
+  out.scene = sceneFor(s);
   const Scene& scene = *out.scene;
-  VelocityModel model = resolveModel(s.model_path, scene, s.default_model);
+  VelocityModel model = modelFor(s, &scene);
   const int n = scene.arm.dof();
   if (model.outputDim() != n)
     throw InputError(out.model_source + ": the model has " + std::to_string(model.outputDim()) +

@@ -17,6 +17,8 @@ struct Scene;
 struct ProblemSetup {
   std::string scene_path;   ///< YAML scene; empty: the built-in default (the paper's setting)
   std::string model_path;   ///< JSON model; empty: learned from the default demonstrations
+  std::string scene_yaml;   ///< scene text, used instead of scene_path when not empty
+  std::string model_json;   ///< model text, used instead of model_path when not empty
   DefaultModelOptions default_model;    ///< how the default model is learned
   int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
   std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
@@ -35,6 +37,16 @@ struct ResolvedProblem {
 
 /// Throws InputError naming the flag or file at fault.
 ResolvedProblem resolveProblem(const ProblemSetup& setup);
+
+/// Self-contained description of a problem for outside optimisers (`imitate problem`): the
+/// parameter layout and initial means, suggested bounds, the exploration covariance, the
+/// reward and success settings, the embedded scene and model texts, and a content hash.
+std::string describeProblem(const ProblemSetup& setup, const ResolvedProblem& resolved,
+                            double bound_radius);
+/// Rebuilds the setup from a description file (`imitate evaluate --problem`); checks the hash.
+ProblemSetup setupFromDescription(const std::string& path);
+/// The content hash of a problem: FNV-1a 64 over its canonical description, as 16 hex digits.
+std::string problemHash(const ProblemSetup& setup, const ResolvedProblem& resolved);
 
 /// The scene from a file, or the built-in default when `path` is empty.
 std::shared_ptr<const Scene> resolveScene(const std::string& path);

@@ -1,0 +1,165 @@
+// The self-contained problem file of `imitate problem` / `imitate evaluate --problem`.
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "imitate/collision/scene.hpp"
+#include "imitate/core/error.hpp"
+#include "imitate/experiments/problem_setup.hpp"
+
+namespace imitate {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "imitate-problem/1";
+
+json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+json matrix(const Eigen::MatrixXd& m) {
+  json rows = json::array();
+  for (int r = 0; r < m.rows(); ++r) {
+    std::vector<double> row(m.cols());
+    for (int c = 0; c < m.cols(); ++c) row[c] = m(r, c);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string readText(const std::string& path, const char* what) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open " + what);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Everything that determines the rollouts, and nothing else (no file names).
+json content(const ProblemSetup& setup, const ResolvedProblem& rp) {
+  const Problem& p = *rp.problem;
+  const ProblemOptions& o = p.options();
+  json c;
+  c["format"] = kFormat;
+  c["use_arm"] = setup.use_arm;
+  if (setup.use_arm) {
+    std::string yaml = setup.scene_yaml;
+    if (yaml.empty() && !setup.scene_path.empty()) yaml = readText(setup.scene_path, "scene file");
+    c["scene_yaml"] = yaml.empty() ? json(nullptr) : json(yaml);
+  }
+  c["model"] = json::parse(velocityModelToJson(p.model()));
+  c["start"] = vec(p.start());
+  c["goal"] = vec(p.goal());
+  c["contact"] = setup.use_arm ? setup.contact : "none";
+  c["ds"] = {{"dt", o.ds.dt},
+             {"settle_time", o.ds.settle_time},
+             {"alpha", o.ds.alpha},
+             {"beta", o.ds.beta},
+             {"mode", o.ds.mode == DsMode::kProfileOnly ? "profile-only" : "modulated"},
+             {"stop_at_contact", o.ds.stop_at_contact}};
+  c["reward"] = {{"c1", o.reward.c1},
+                 {"c2", o.reward.c2},
+                 {"c3", o.reward.c3},
+                 {"scale_final_by_steps", o.reward.scale_final_by_steps}};
+  c["success_epsilon"] = o.success_epsilon;
+  c["variance"] = o.variance == GmrVariance::kExact ? "exact" : "paper";
+  return c;
+}
+
+std::string fnv1a(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char ch : text) {
+    h ^= ch;
+    h *= 0x100000001b3ull;
+  }
+  char b[17];
+  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+  return b;
+}
+
+}  // namespace
+
+std::string problemHash(const ProblemSetup& setup, const ResolvedProblem& resolved) {
+  return fnv1a(content(setup, resolved).dump());
+}
+
+std::string describeProblem(const ProblemSetup& setup, const ResolvedProblem& rp,
+                            double bound_radius) {
+  const Problem& p = *rp.problem;
+  json d = content(setup, rp);
+  d["hash"] = fnv1a(d.dump());
+  Eigen::VectorXd lo, hi;
+  p.parameterBounds(bound_radius, lo, hi);
+  json cov = json::array();
+  for (int k = 0; k < p.components(); ++k) cov.push_back(matrix(p.explorationCovariance(k)));
+  d["parameters"] = {{"count", p.parameterCount()},
+                     {"components", p.components()},
+                     {"dim", p.dim()},
+                     {"layout", "row-major K x n: index k * n + j is mu_k (velocity mean of "
+                                "Gaussian k) for joint j [rad/s]"},
+                     {"names", p.parameterNames()},
+                     {"initial", vec(p.initialParameters())},
+                     {"lower", vec(lo)},
+                     {"upper", vec(hi)},
+                     {"bound_radius", bound_radius},
+                     {"exploration_covariance", cov}};
+  d["steps"] = p.steps();
+  d["dt"] = p.ds().dt();
+  d["duration"] = p.model().duration;
+  d["sources"] = {{"scene", rp.scene_source}, {"model", rp.model_source}};
+  d["success"] = "final_distance < success_epsilon [rad] and no contact";
+  return d.dump(2);
+}
+
+ProblemSetup setupFromDescription(const std::string& path) {
+  json d;
+  try {
+    d = json::parse(readText(path, "problem file"));
+  } catch (const json::parse_error& e) {
+    throw InputError(path + ": malformed JSON: " + e.what());
+  }
+  auto need = [&](const char* key) -> const json& {
+    if (!d.is_object() || !d.contains(key)) throw InputError(path + ": missing field '" + key + "'");
+    return d[key];
+  };
+  if (need("format") != kFormat)
+    throw InputError(path + ": field 'format' must be '" + std::string(kFormat) + "'");
+  ProblemSetup s;
+  try {
+    s.use_arm = need("use_arm").get<bool>();
+    if (s.use_arm && need("scene_yaml").is_string()) s.scene_yaml = d["scene_yaml"].get<std::string>();
+    s.model_json = need("model").dump();
+    auto v = [&](const char* key) {
+      const auto x = need(key).get<std::vector<double>>();
+      return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(x.data(), x.size()));
+    };
+    s.start = v("start");
+    s.goal = v("goal");
+    s.contact = need("contact").get<std::string>();
+    const json& ds = need("ds");
+    s.options.ds.dt = ds.at("dt").get<double>();
+    s.options.ds.settle_time = ds.at("settle_time").get<double>();
+    s.options.ds.alpha = ds.at("alpha").get<double>();
+    s.options.ds.beta = ds.at("beta").get<double>();
+    s.options.ds.mode = ds.at("mode") == "profile-only" ? DsMode::kProfileOnly : DsMode::kModulated;
+    s.options.ds.stop_at_contact = ds.at("stop_at_contact").get<bool>();
+    const json& r = need("reward");
+    s.options.reward.c1 = r.at("c1").get<double>();
+    s.options.reward.c2 = r.at("c2").get<double>();
+    s.options.reward.c3 = r.at("c3").get<double>();
+    s.options.reward.scale_final_by_steps = r.at("scale_final_by_steps").get<bool>();
+    s.options.success_epsilon = need("success_epsilon").get<double>();
+    s.options.variance = need("variance") == "exact" ? GmrVariance::kExact : GmrVariance::kPaper;
+  } catch (const json::exception& e) {
+    throw InputError(path + ": " + e.what());
+  }
+  const ResolvedProblem rp = resolveProblem(s);
+  const std::string h = problemHash(s, rp);
+  if (d.contains("hash") && d["hash"] != h)
+    throw InputError(path + ": field 'hash' (" + d["hash"].dump() + ") does not match the content (" +
+                     h + "): the file was edited");
+  return s;
+}
+
+}  // namespace imitate
