@@ -119,9 +119,9 @@ void registerPipelineCommands(CLI::App& app) {
     addCommand(app, sub, [a]() {
       if (a->times.empty() && a->times_file.empty())
         throw InputError("give --times a:b:n or --times-file F");
-      const VelocityModel model = loadVelocityModel(a->model);
       const Eigen::VectorXd times =
           a->times.empty() ? readTimesFile(a->times_file) : parseTimeGrid(a->times);
+      const VelocityModel model = loadVelocityModel(a->model);
       const Gmr gmr(model.gmm);
       const GmrTable tab =
           gmr.table(times, a->variance == "exact" ? GmrVariance::kExact : GmrVariance::kPaper);

@@ -1,3 +1,4 @@
 # tests for imitate::adapt (one file per unit)
 imitate_add_test(adapt_enac_critic_test SOURCES enac_critic_test.cpp LIBS imitate::adapt)
 imitate_add_test(adapt_stepwise_policy_test SOURCES stepwise_policy_test.cpp LIBS imitate::adapt)
+imitate_add_test(adapt_nac_test SOURCES nac_test.cpp LIBS imitate::adapt imitate::experiments)

@@ -1,1 +1,5 @@
-# tests for imitate::experiments (one file per unit)
+# tests for imitate::experiments and the imitate CLI (one file per unit)
+imitate_add_test(experiments_cli_test SOURCES cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(experiments_cli_test imitate)
+imitate_add_test(experiments_problem_io_test SOURCES problem_io_test.cpp LIBS nlohmann_json::nlohmann_json)
+add_dependencies(experiments_problem_io_test imitate)

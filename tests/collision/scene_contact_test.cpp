@@ -1,0 +1,412 @@
+// Tests of the contact model the rollout uses: mode names and options, no tunnelling through a
+// 1 cm plate in a 3 cm step (block stops it, penalty and ghost report it), the arm resting
+// against an obstacle, agreement of block with a brute-force sweep, the clearance contract,
+// the clearance cache (most steps need no query, and those allocate nothing), and whole DS
+// rollouts in the paper scene.
+#include "imitate/collision/scene_contact.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <iostream>
+
+#include "alloc_counter.hpp"
+#include "imitate/collision/scene.hpp"
+#include "imitate/core/error.hpp"
+#include "imitate/core/modulated_ds.hpp"
+#include "imitate/core/random.hpp"
+
+namespace imitate {
+namespace {
+
+using ::testing::HasSubstr;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d& r) {
+  return Eigen::Vector3d(std::atan2(r(2, 1), r(2, 2)), std::asin(-r(2, 0)),
+                         std::atan2(r(1, 0), r(0, 0)));
+}
+
+// A 1 cm plate across the hand's path for an elbow-only step of 3 cm of hand motion, with thin
+// links (5 mm radius) so both ends of the step are free: only the sweep meets the plate.
+struct TunnelCase {
+  Scene scene;
+  std::shared_ptr<const CollisionWorld> world;
+  Eigen::VectorXd q0, q1;
+};
+
+TunnelCase tunnelCase() {
+  TunnelCase t;
+  Scene& s = t.scene;
+  s.obstacles.clear();
+  s.box_is_obstacle = false;
+  for (auto& l : s.geometry.links) l.radius = 0.005;
+  t.q0 = s.task.rest;
+  const double elbow_step = 0.03 / 0.171;  // rad: 3 cm of hand motion
+  t.q1 = t.q0;
+  t.q1[3] -= elbow_step;
+  const Eigen::Vector3d h0 = s.arm.handPosition(t.q0), h1 = s.arm.handPosition(t.q1);
+  const Eigen::Vector3d mid = s.arm.handPosition(0.5 * (t.q0 + t.q1));
+  const Eigen::Vector3d u = (h1 - h0).normalized();
+  Eigen::Matrix3d r;
+  r.col(0) = u;
+  r.col(1) = u.unitOrthogonal();
+  r.col(2) = u.cross(r.col(1));
+  s.obstacles.push_back(
+      Obstacle::box("plate", mid, Eigen::Vector3d(0.01, 0.03, 0.03), rotationToRpy(r)));
+  t.world = std::make_shared<CollisionWorld>(s);
+  return t;
+}
+
+Eigen::VectorXd lerp(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double s) {
+  return a + s * (b - a);
+}
+
+TEST(SceneContactTest, ModeNamesRoundTrip) {
+  for (ContactMode m : {ContactMode::kBlock, ContactMode::kPenalty, ContactMode::kGhost})
+    EXPECT_EQ(parseContactMode(contactModeName(m)), m);
+  try {
+    parseContactMode("bounce");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("'bounce'"));
+    EXPECT_THAT(e.what(), HasSubstr("block, penalty, ghost"));
+  }
+}
+
+TEST(SceneContactTest, DefaultOptionsAreValidAndBadOnesAreNamed) {
+  std::string why;
+  EXPECT_TRUE(ContactOptions{}.isValid(&why)) << why;
+  ContactOptions o;
+  o.sweep_resolution = 0.0;
+  EXPECT_FALSE(o.isValid(&why));
+  EXPECT_THAT(why, HasSubstr("sweep_resolution"));
+  o = ContactOptions{};
+  o.contact_tolerance = 0.01;
+  EXPECT_FALSE(o.isValid(&why));
+  EXPECT_THAT(why, HasSubstr("contact_tolerance"));
+  EXPECT_THROW(SceneContactModel(nullptr), std::invalid_argument);
+  const auto world = std::make_shared<CollisionWorld>(Scene::paperDefault());
+  EXPECT_TRUE(SceneContactModel(world).blocks());
+  o = ContactOptions{};
+  o.mode = ContactMode::kPenalty;
+  EXPECT_FALSE(SceneContactModel(world, o).blocks());
+}
+
+TEST(SceneContactTest, TheTunnelCaseIsReal) {
+  const TunnelCase t = tunnelCase();
+  CollisionWorkspace ws(*t.world);
+  EXPECT_FALSE(t.world->collides(t.q0, ws));
+  EXPECT_FALSE(t.world->collides(t.q1, ws));
+  EXPECT_TRUE(t.world->collides(lerp(t.q0, t.q1, 0.5), ws));
+  const double hand_motion = (t.scene.arm.handPosition(t.q1) - t.scene.arm.handPosition(t.q0)).norm();
+  EXPECT_NEAR(hand_motion, 0.03, 1e-3);
+}
+
+TEST(SceneContactTest, BlockStopsATunnellingStep) {
+  const TunnelCase t = tunnelCase();
+  const SceneContactModel model(t.world);
+  auto ws = model.makeWorkspace();
+  StepContact info;
+  const double s = model.step(*ws, t.q0, t.q1, info);
+  EXPECT_TRUE(info.contact);
+  EXPECT_GT(s, 0.0);
+  EXPECT_LT(s, 0.5);
+  CollisionWorkspace cw(*t.world);
+  const Eigen::VectorXd end = lerp(t.q0, t.q1, s);
+  EXPECT_FALSE(t.world->collides(end, cw));
+  // It stopped at the obstacle: within the contact tolerance of the first contact.
+  const double bmax = 0.171 * std::abs(t.q1[3] - t.q0[3]);
+  EXPECT_TRUE(t.world->collides(lerp(t.q0, t.q1, s + 1.01 * 1e-4 / bmax), cw));
+  const double exact = t.world->distance(end, cw).distance;
+  EXPECT_GE(exact, 0.0);
+  EXPECT_LT(exact, 1e-4);
+  EXPECT_NEAR(info.clearance, exact, 1e-12);
+  EXPECT_EQ(info.penetration, 0.0);
+}
+
+TEST(SceneContactTest, PenaltyAndGhostReportATunnellingStep) {
+  const TunnelCase t = tunnelCase();
+  for (ContactMode mode : {ContactMode::kPenalty, ContactMode::kGhost}) {
+    ContactOptions o;
+    o.mode = mode;
+    const SceneContactModel model(t.world, o);
+    auto ws = model.makeWorkspace();
+    StepContact info;
+    EXPECT_EQ(model.step(*ws, t.q0, t.q1, info), 1.0);
+    EXPECT_EQ(info.contact, mode == ContactMode::kPenalty) << contactModeName(mode);
+    EXPECT_LE(info.clearance, 0.0) << contactModeName(mode);
+    EXPECT_EQ(info.penetration, 0.0);  // the end posture itself is free
+  }
+  // Checking only the step's end (a sweep resolution coarser than the step) would miss it.
+  ContactOptions coarse;
+  coarse.mode = ContactMode::kPenalty;
+  coarse.sweep_resolution = 0.1;
+  const SceneContactModel blind(t.world, coarse);
+  auto ws = blind.makeWorkspace();
+  StepContact info;
+  blind.step(*ws, t.q0, t.q1, info);
+  EXPECT_FALSE(info.contact);
+}
+
+TEST(SceneContactTest, PenaltyReportsPenetrationAtTheEnd) {
+  const TunnelCase t = tunnelCase();
+  ContactOptions o;
+  o.mode = ContactMode::kPenalty;
+  const SceneContactModel model(t.world, o);
+  auto ws = model.makeWorkspace();
+  StepContact info;
+  const Eigen::VectorXd inside = lerp(t.q0, t.q1, 0.5);
+  EXPECT_EQ(model.step(*ws, t.q0, inside, info), 1.0);
+  EXPECT_TRUE(info.contact);
+  CollisionWorkspace cw(*t.world);
+  const double d = t.world->distance(inside, cw).distance;
+  ASSERT_LT(d, 0.0);
+  EXPECT_NEAR(info.penetration, -d, 1e-9);
+  EXPECT_NEAR(info.clearance, d, 1e-9);
+}
+
+TEST(SceneContactTest, BlockedArmRestsAgainstTheObstacleAndCanLeave) {
+  const TunnelCase t = tunnelCase();
+  const SceneContactModel model(t.world);
+  auto ws = model.makeWorkspace();
+  CollisionWorkspace cw(*t.world);
+  Eigen::VectorXd pos = t.q0;
+  const Eigen::VectorXd dq = (t.q1 - t.q0) / 30.0;  // 1 mm of hand motion per step
+  int contacts = 0, zero_steps = 0;
+  EXPECT_GT(model.clearance(*ws, pos), 0.0);
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::VectorXd next = pos + dq;
+    StepContact info;
+    const double s = model.step(*ws, pos, next, info);
+    ASSERT_GE(s, 0.0);
+    ASSERT_LE(s, 1.0);
+    if (s < 1.0) pos = pos + s * (next - pos);  // as ModulatedDs::run does
+    else pos = next;
+    ASSERT_FALSE(t.world->collides(pos, cw)) << k;
+    contacts += info.contact;
+    zero_steps += s == 0.0;
+    const double exact = t.world->distance(pos, cw).distance;
+    if (info.clearance < model.options().exact_band) {
+      ASSERT_NEAR(info.clearance, exact, 1e-9) << k;
+    } else {
+      ASSERT_LE(info.clearance, exact + 1e-9) << k;
+    }
+  }
+  // The arm reached the plate after about 4 mm of hand motion and stayed there: at the first
+  // contact along the path (found by brute force, 3 um of hand motion apart), within the
+  // contact tolerance (0.1 mm of 30 mm).
+  EXPECT_GT(contacts, 50);
+  EXPECT_GT(zero_steps, 50);
+  EXPECT_LT(t.world->distance(pos, cw).distance, 1e-4);
+  double first = 1.0;
+  for (int k = 1; k <= 10000; ++k) {
+    if (t.world->collides(lerp(t.q0, t.q1, k / 10000.0), cw)) {
+      first = k / 10000.0;
+      break;
+    }
+  }
+  const double reached = (pos[3] - t.q0[3]) / (t.q1[3] - t.q0[3]);
+  EXPECT_LE(reached, first);
+  EXPECT_GE(reached, first - 1e-4 / 0.03 - 1e-4);
+  // Moving back away from the plate is free.
+  StepContact info;
+  EXPECT_EQ(model.step(*ws, pos, pos - dq, info), 1.0);
+  EXPECT_FALSE(info.contact);
+  EXPECT_GT(SceneContactModel::counters(*ws).cuts, 50);
+}
+
+// The paper scene with clutter around the arm, for the randomised checks.
+std::shared_ptr<const CollisionWorld> clutteredWorld() {
+  Scene s = Scene::paperDefault();
+  Rng rng(21);
+  for (int k = 0; k < 12; ++k) {
+    const Eigen::Vector3d c(rng.uniform(-0.1, 0.3), rng.uniform(-0.3, 0.1), rng.uniform(-0.3, 0.05));
+    const std::string name = "o" + std::to_string(k);
+    if (k % 2 == 0) {
+      s.obstacles.push_back(Obstacle::box(name, c, Eigen::Vector3d(0.01, 0.12, 0.1),
+                                          Eigen::Vector3d(0.3 * k, 0.2, -0.1 * k)));
+    } else {
+      s.obstacles.push_back(Obstacle::sphere(name, c, 0.04));
+    }
+  }
+  return std::make_shared<CollisionWorld>(s.arm, s.geometry, s.allObstacles());
+}
+
+Eigen::VectorXd randomPosture(const ArmModel& arm, Rng& rng) {
+  Eigen::VectorXd q(arm.dof());
+  for (int j = 0; j < arm.dof(); ++j) q[j] = rng.uniform(arm.limits().lower[j], arm.limits().upper[j]);
+  return q;
+}
+
+TEST(SceneContactTest, BlockAgreesWithABruteForceSweep) {
+  const auto world = clutteredWorld();
+  const SceneContactModel model(world);
+  CollisionWorkspace cw(*world);
+  const Eigen::MatrixXd& lever = world->leverArms();
+  Rng rng(17);
+  int steps = 0, cut = 0, agree = 0, missed = 0;
+  while (steps < 300) {
+    const Eigen::VectorXd q0 = randomPosture(world->arm(), rng);
+    if (world->collides(q0, cw)) continue;
+    Eigen::VectorXd q1 = q0;
+    for (int j = 0; j < q1.size(); ++j) q1[j] += rng.uniform(-0.3, 0.3);
+    ++steps;
+    auto ws = model.makeWorkspace();  // a fresh cache, as if mid-rollout with no history
+    StepContact info;
+    const double s = model.step(*ws, q0, q1, info);
+    const Eigen::VectorXd end = lerp(q0, q1, s);
+    ASSERT_FALSE(world->collides(end, cw)) << steps;  // never ends inside
+    ASSERT_EQ(info.contact, s < 1.0);
+    // Brute force: 0.2 mm of point motion between samples.
+    const double bmax = (lever * (q1 - q0).cwiseAbs()).maxCoeff();
+    const int n = static_cast<int>(std::ceil(bmax / 2e-4));
+    double first = -1.0;
+    for (int k = 1; k <= n && first < 0; ++k)
+      if (world->collides(lerp(q0, q1, static_cast<double>(k) / n), cw)) first = double(k) / n;
+    if (first < 0) {
+      missed += s < 1.0;  // a contact the brute force did not see
+      continue;
+    }
+    ++cut;
+    // The block lies within the contact tolerance (plus the brute force's own step) before it.
+    if (s <= first + 1e-12 && s >= first - (1e-4 + 2e-4) / bmax) ++agree;
+  }
+  EXPECT_GT(cut, 40);
+  EXPECT_EQ(missed, 0);
+  // Grazing contacts thinner than the sweep resolution may pass unnoticed; all else agrees.
+  EXPECT_GE(agree, cut * 95 / 100);
+}
+
+TEST(SceneContactTest, ClearanceIsExactInTheBandAndALowerBoundAbove) {
+  const auto world = clutteredWorld();
+  CollisionWorkspace cw(*world);
+  const JointLimits& lim = world->arm().limits();
+  for (ContactMode mode : {ContactMode::kBlock, ContactMode::kPenalty, ContactMode::kGhost}) {
+    ContactOptions o;
+    o.mode = mode;
+    o.exact_band = 0.01;
+    const SceneContactModel model(world, o);
+    auto ws = model.makeWorkspace();
+    Rng rng(23);
+    Eigen::VectorXd pos = randomPosture(world->arm(), rng);
+    while (world->collides(pos, cw)) pos = randomPosture(world->arm(), rng);
+    model.clearance(*ws, pos);
+    Eigen::VectorXd goal = randomPosture(world->arm(), rng);
+    int exact_count = 0, contacts = 0;
+    for (int k = 0; k < 3000; ++k) {
+      // Walk toward a random goal, 0.03 rad per step, a new goal every 60 steps.
+      if (k % 60 == 0) goal = randomPosture(world->arm(), rng);
+      const Eigen::VectorXd d = goal - pos;
+      const Eigen::VectorXd next =
+          (pos + 0.03 * d / std::max(d.norm(), 1e-9)).cwiseMax(lim.lower).cwiseMin(lim.upper);
+      StepContact info;
+      const double s = model.step(*ws, pos, next, info);
+      pos = s < 1.0 ? Eigen::VectorXd(pos + s * (next - pos)) : next;
+      contacts += info.contact;
+      const double exact = world->distance(pos, cw).distance;
+      if (info.clearance < o.exact_band) {
+        ++exact_count;
+        // (A pass-through reports the clearance inside instead, see scene_contact.hpp.)
+        const bool passed_through = mode != ContactMode::kBlock && info.clearance <= 0.0 && exact > 0.0;
+        if (!passed_through) {
+          ASSERT_NEAR(info.clearance, exact, 1e-9) << contactModeName(mode) << " " << k;
+        }
+      } else {
+        ASSERT_LE(info.clearance, exact + 1e-9) << contactModeName(mode) << " " << k;
+      }
+    }
+    EXPECT_GT(exact_count, 100) << contactModeName(mode);
+    if (mode != ContactMode::kGhost) {
+      EXPECT_GT(contacts, 50) << contactModeName(mode);
+    }
+  }
+}
+
+TEST(SceneContactTest, FreeSpaceStepsNeedNoQueryAndAllocateNothing) {
+  const Scene s = Scene::paperDefault();
+  const auto world = std::make_shared<CollisionWorld>(s);
+  const SceneContactModel model(world);
+  auto ws = model.makeWorkspace();
+  // Small steps of the upper start's posture, well above the plate and the box.
+  Eigen::VectorXd pos = s.task.startPostures(s.arm).back(), next = pos;
+  model.clearance(*ws, pos);
+  Rng rng(29);
+  std::vector<Eigen::VectorXd> steps;
+  for (int k = 0; k < 200; ++k) {
+    Eigen::VectorXd d(4);
+    for (int j = 0; j < 4; ++j) d[j] = rng.uniform(-0.004, 0.004);
+    steps.push_back(d);
+  }
+  const long narrow0 = SceneContactModel::narrowPhaseCalls(*ws);
+  const long before = test::allocationCount();
+  StepContact info;
+  for (const auto& d : steps) {
+    next = pos + d;
+    model.step(*ws, pos, next, info);
+    pos = next;
+  }
+  const long allocated = test::allocationCount() - before;
+  EXPECT_EQ(allocated, 0);
+  EXPECT_EQ(SceneContactModel::narrowPhaseCalls(*ws), narrow0);
+  const ContactCounters& c = SceneContactModel::counters(*ws);
+  EXPECT_EQ(c.steps, 200);
+  EXPECT_GT(c.certified, 150);
+}
+
+TEST(SceneContactTest, WorkspaceOfAnotherWorldIsRejected) {
+  const auto a = std::make_shared<CollisionWorld>(Scene::paperDefault());
+  const auto b = std::make_shared<CollisionWorld>(Scene::paperDefault());
+  const SceneContactModel ma(a), mb(b);
+  auto ws = mb.makeWorkspace();
+  StepContact info;
+  const Eigen::VectorXd q = Scene::paperDefault().task.rest;
+  EXPECT_THROW(ma.step(*ws, q, q, info), std::invalid_argument);
+}
+
+// Whole DS rollouts (no modulation) from the paper's 23 starts.
+TEST(SceneContactTest, DsRolloutsInThePaperSceneNeverEnterAnObstacle) {
+  const Scene scene = Scene::paperDefault();
+  const auto world = std::make_shared<CollisionWorld>(scene);
+  const ModulatedDs ds(DsOptions{}, scene.arm.limits(), 3.0);
+  const Eigen::MatrixXd profile = Eigen::MatrixXd::Zero(4, ds.steps());
+  const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
+  CollisionWorkspace cw(*world);
+  ContactOptions ghost_options;
+  ghost_options.mode = ContactMode::kGhost;
+  const SceneContactModel block(world), ghost(world, ghost_options);
+  auto bws = block.makeWorkspace();
+  auto gws = ghost.makeWorkspace();
+  DsWorkspace a(4, ds.steps()), b(4, ds.steps());
+  int blocked = 0;
+  for (const auto& start : scene.task.startPostures(scene.arm)) {
+    const DsRunStats sb = ds.run(profile, start, goal, a, &block, bws.get());
+    const DsRunStats sg = ds.run(profile, start, goal, b, &ghost, gws.get());
+    double true_min = kInf;
+    for (int k = 0; k <= ds.steps(); ++k) {
+      ASSERT_FALSE(world->collides(a.traj.q.col(k), cw)) << k;
+      true_min = std::min(true_min, world->distance(a.traj.q.col(k), cw).distance);
+    }
+    EXPECT_LE(sb.min_clearance, true_min + 1e-9);
+    if (true_min < block.options().exact_band) {
+      EXPECT_NEAR(sb.min_clearance, true_min, 1e-9);
+    }
+    if (!sb.contact) {
+      // Nothing blocked: the same rollout as passing through (bit for bit), and no contact.
+      EXPECT_EQ(a.traj.q, b.traj.q);
+      EXPECT_GE(sg.min_clearance, 0.0);
+    } else {
+      ++blocked;
+      EXPECT_LT(sg.min_clearance, 0.0);  // the ghost arm went through
+    }
+  }
+  const ContactCounters& c = SceneContactModel::counters(*bws);
+  EXPECT_GT(c.certified, c.steps / 2);
+  std::cout << "[ info ] " << blocked << " of 23 starts blocked; certified " << c.certified
+            << " of " << c.steps << " steps, refreshes " << c.refreshes << ", samples "
+            << c.samples << ", cuts " << c.cuts << ", FCL calls "
+            << SceneContactModel::narrowPhaseCalls(*bws) << "\n";
+}
+
+}  // namespace
+}  // namespace imitate
