@@ -3,6 +3,8 @@
 #include <iostream>
 
 #include "cli_common.hpp"
+#include "imitate/collision/collision_world.hpp"
+#include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/trajectory_io.hpp"
 #include "imitate/experiments/method_registry.hpp"
@@ -93,10 +95,12 @@ void registerAdaptCommand(CLI::App& app) {
       auto [k, v] = parseKeyValue(kv);
       spec.options[k] = v;
     }
-    const auto method = makeMethod(spec);  // validates the name and the options first
+    (void)makeMethod(spec);  // validates the name and the options before any work
     ProblemSetup setup = a->problem.toSetup();
     adjustProblemOptions(a->method, setup.options);
     const ResolvedProblem rp = resolveProblem(setup);
+    const auto method =
+        makeMethod(spec, rp.scene ? std::make_shared<const CollisionWorld>(*rp.scene) : nullptr);
     Budget budget;
     budget.max_trials = a->budget;
     budget.max_rollouts = a->rollouts;

@@ -1,11 +1,16 @@
 #include "imitate/experiments/method_registry.hpp"
 
 #include "imitate/adapt/nac.hpp"
+#include "imitate/baselines/baseline_registry.hpp"
 #include "imitate/core/error.hpp"
 
 namespace imitate {
 
-std::vector<std::string> methodNames() { return {"ds-only", "nac", "nac-shared", "nac-no-ds"}; }
+std::vector<std::string> methodNames() {
+  std::vector<std::string> names{"ds-only", "nac", "nac-shared", "nac-no-ds"};
+  for (const auto& n : baselineMethodNames()) names.push_back(n);
+  return names;
+}
 
 namespace {
 std::string joined(const std::vector<std::string>& v) {
@@ -22,7 +27,7 @@ std::pair<std::string, std::string> parseKeyValue(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-std::unique_ptr<Method> makeMethod(const MethodSpec& spec) {
+std::unique_ptr<Method> makeMethod(const MethodSpec& spec, std::shared_ptr<const CollisionWorld> world) {
   const std::string& n = spec.name;
   if (n == "ds-only") {
     if (!spec.options.empty())
@@ -37,6 +42,7 @@ std::unique_ptr<Method> makeMethod(const MethodSpec& spec) {
     if (!o.isValid(&why)) throw InputError(why);
     return std::make_unique<NacMethod>(o, n);
   }
+  if (auto m = makeBaselineMethod(n, spec.options, world)) return m;
   throw InputError("unknown method '" + n + "'; valid: " + joined(methodNames()));
 }
 

@@ -1,1 +1,10 @@
-# tests for imitate::baselines (one file per unit)
+# tests for imitate::baselines (one file per unit). They build problems of the default scene with
+# imitate::experiments (resolveProblem), which the library itself never links, and check names
+# and return codes against NLopt's and Ipopt's own headers.
+find_package(NLopt CONFIG REQUIRED)
+imitate_add_test(baselines_nlopt_method_test SOURCES nlopt_method_test.cpp
+  LIBS imitate::baselines imitate::experiments NLopt::nlopt Threads::Threads)
+imitate_add_test(baselines_ipopt_method_test SOURCES ipopt_method_test.cpp
+  LIBS imitate::baselines imitate::experiments Threads::Threads)
+imitate_add_test(baselines_ghost_programme_test SOURCES ghost_programme_test.cpp
+  LIBS imitate::baselines imitate::experiments)

@@ -21,9 +21,13 @@ struct MethodSpec {
 /// members).
 std::vector<std::string> methodNames();
 
+class CollisionWorld;
+
 /// Builds the method; throws InputError listing the valid names for an unknown one, or the
-/// valid keys for an unknown option.
-std::unique_ptr<Method> makeMethod(const MethodSpec& spec);
+/// valid keys for an unknown option. Methods that need the scene's geometry (Ipopt's clearance
+/// constraints, OMPL's validity checker) get `world`; without it they cannot be built.
+std::unique_ptr<Method> makeMethod(const MethodSpec& spec,
+                                   std::shared_ptr<const CollisionWorld> world = nullptr);
 
 /// Adjusts the problem options the method needs (e.g. DsMode::kProfileOnly for nac-no-ds).
 void adjustProblemOptions(const std::string& method, ProblemOptions& options);

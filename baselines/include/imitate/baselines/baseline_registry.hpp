@@ -1,0 +1,30 @@
+// The baselines' part of the method registry: turns "nlopt:<ALGORITHM>" or "ipopt" plus
+// key=value options into a Method. The experiments registry chains to it (nullptr: not a
+// baseline name), so the names below are also what `imitate adapt --method` accepts.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "imitate/core/method.hpp"
+
+namespace imitate {
+
+class CollisionWorld;
+
+/// The baseline names: "nlopt:<ALGORITHM>" for the listed NLopt algorithms
+/// (nloptListedAlgorithms()), then "ipopt". Every other NLopt 2.7 algorithm is accepted too
+/// (nloptAlgorithmNames()).
+std::vector<std::string> baselineMethodNames();
+
+/// Builds the baseline `name` with `options` (the --set pairs). Returns nullptr when `name` is not
+/// a baseline ("nlopt:" prefix or "ipopt"); throws InputError for an unknown NLopt algorithm
+/// (listing the valid ones), an unknown option key (listing the valid keys) or a bad value.
+/// `world` (may be null) measures Ipopt's ghost clearances; see ipopt_method.hpp.
+std::unique_ptr<Method> makeBaselineMethod(const std::string& name,
+                                           const std::map<std::string, std::string>& options,
+                                           std::shared_ptr<const CollisionWorld> world);
+
+}  // namespace imitate

@@ -1,0 +1,41 @@
+#include "imitate/baselines/baseline_registry.hpp"
+
+#include "imitate/baselines/ipopt_method.hpp"
+#include "imitate/baselines/nlopt_method.hpp"
+#include "imitate/collision/collision_world.hpp"
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+std::vector<std::string> baselineMethodNames() {
+  std::vector<std::string> names;
+  for (const auto& a : nloptListedAlgorithms()) names.push_back("nlopt:" + a);
+  names.push_back("ipopt");
+  return names;
+}
+
+std::unique_ptr<Method> makeBaselineMethod(const std::string& name,
+                                           const std::map<std::string, std::string>& options,
+                                           std::shared_ptr<const CollisionWorld> world) {
+  static const std::string kNlopt = "nlopt:";
+  if (name.compare(0, kNlopt.size(), kNlopt) == 0) {
+    NloptOptions o;
+    o.algorithm = name.substr(kNlopt.size());
+    if (!isNloptAlgorithm(o.algorithm)) {
+      std::string valid;
+      for (const auto& a : nloptAlgorithmNames()) valid += (valid.empty() ? "" : ", ") + a;
+      throw InputError("unknown NLopt algorithm '" + o.algorithm + "' in method '" + name +
+                       "'; valid: " + valid);
+    }
+    for (const auto& [k, v] : options) o.set(k, v);
+    return std::make_unique<NloptMethod>(o);
+  }
+  if (name == "ipopt") {
+    IpoptOptions o;
+    for (const auto& [k, v] : options) o.set(k, v);
+    return std::make_unique<IpoptMethod>(o, std::move(world));
+  }
+  return nullptr;
+}
+
+}  // namespace imitate

@@ -1,0 +1,431 @@
+#include "imitate/baselines/nlopt_method.hpp"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <memory>
+#include <mutex>
+
+#include "imitate/core/error.hpp"
+#include "option_text.hpp"
+
+namespace imitate {
+
+using baselines_detail::fmt;
+using baselines_detail::joined;
+using baselines_detail::parseDouble;
+using baselines_detail::parseInteger;
+
+const char* toString(ForcedStop reason) {
+  switch (reason) {
+    case ForcedStop::kNone:
+      return "none";
+    case ForcedStop::kSuccess:
+      return "success";
+    case ForcedStop::kBudget:
+      return "budget";
+    case ForcedStop::kTimeLimit:
+      return "time_limit";
+  }
+  return "unknown";
+}
+
+// ---- algorithm names ------------------------------------------------------------------------
+
+const std::vector<std::string>& nloptAlgorithmNames() {
+  // NLopt's own names (nlopt_algorithm_to_string), so the table is exactly the library's.
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> v;
+    for (int a = 0; a < NLOPT_NUM_ALGORITHMS; ++a)
+      v.emplace_back(nlopt_algorithm_to_string(static_cast<nlopt_algorithm>(a)));
+    return v;
+  }();
+  return names;
+}
+
+namespace {
+
+std::string joinedNames(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+nlopt_algorithm algorithmOf(const std::string& name) {
+  const auto& names = nloptAlgorithmNames();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end())
+    throw InputError("unknown NLopt algorithm '" + name + "'; valid: " + joinedNames(names));
+  return static_cast<nlopt_algorithm>(it - names.begin());
+}
+
+bool compiledIn(const std::string& name) {
+  return std::strstr(nlopt_algorithm_name(algorithmOf(name)), "NOT COMPILED") == nullptr;
+}
+
+bool inList(const std::string& name, std::initializer_list<const char*> list) {
+  for (const char* x : list)
+    if (name == x) return true;
+  return false;
+}
+
+// NLopt's random generator is process-wide state of its API: see the header.
+std::mutex& nloptRandomMutex() {
+  static std::mutex m;
+  return m;
+}
+
+struct OptDeleter {
+  void operator()(nlopt_opt o) const { nlopt_destroy(o); }
+};
+using OptPtr = std::unique_ptr<std::remove_pointer_t<nlopt_opt>, OptDeleter>;
+
+}  // namespace
+
+bool isNloptAlgorithm(const std::string& name) {
+  const auto& names = nloptAlgorithmNames();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+bool nloptAlgorithmIsStochastic(const std::string& name) {
+  return inList(name, {"GN_DIRECT_L_RAND", "GN_DIRECT_L_RAND_NOSCAL", "GD_STOGO_RAND", "LN_PRAXIS",
+                       "GN_CRS2_LM", "GN_MLSL", "GD_MLSL", "GN_MLSL_LDS", "GD_MLSL_LDS", "G_MLSL",
+                       "G_MLSL_LDS", "GN_ISRES", "GN_ESCH"});
+}
+
+bool nloptAlgorithmNeedsGradient(const std::string& name) {
+  return name.rfind("LD_", 0) == 0 || name.rfind("GD_", 0) == 0;
+}
+
+bool nloptAlgorithmUsesLocal(const std::string& name) {
+  return inList(name,
+                {"GN_MLSL", "GD_MLSL", "GN_MLSL_LDS", "GD_MLSL_LDS", "G_MLSL", "G_MLSL_LDS",
+                 "LN_AUGLAG", "LD_AUGLAG", "LN_AUGLAG_EQ", "LD_AUGLAG_EQ", "AUGLAG", "AUGLAG_EQ"});
+}
+
+const std::vector<std::string>& nloptListedAlgorithms() {
+  static const std::vector<std::string> v = {
+      "LN_COBYLA",  "LN_BOBYQA",  "LN_NEWUOA_BOUND", "LN_NELDERMEAD", "LN_SBPLX",
+      "LN_PRAXIS",  "GN_CRS2_LM", "GN_ISRES",        "GN_ESCH",       "GN_DIRECT_L",
+      "G_MLSL_LDS", "LD_LBFGS",   "LD_SLSQP",        "LD_MMA"};
+  return v;
+}
+
+// ---- status mapping -------------------------------------------------------------------------
+
+Status nloptStatus(int result, ForcedStop forced) {
+  switch (forced) {
+    case ForcedStop::kSuccess:
+      return Status::kSuccess;
+    case ForcedStop::kBudget:
+      return Status::kBudgetExhausted;
+    case ForcedStop::kTimeLimit:
+      return Status::kTimeLimit;
+    case ForcedStop::kNone:
+      break;
+  }
+  switch (result) {
+    case NLOPT_MAXEVAL_REACHED:
+      return Status::kBudgetExhausted;
+    case NLOPT_MAXTIME_REACHED:
+      return Status::kTimeLimit;
+    case NLOPT_SUCCESS:
+    case NLOPT_STOPVAL_REACHED:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+      return Status::kConverged;
+    default:
+      return Status::kFailure;  // negative codes, and anything unknown
+  }
+}
+
+std::string nloptResultName(int result) {
+  const char* s = nlopt_result_to_string(static_cast<nlopt_result>(result));
+  return s ? std::string("NLOPT_") + s : "NLOPT_UNKNOWN(" + std::to_string(result) + ")";
+}
+
+// ---- options --------------------------------------------------------------------------------
+
+bool NloptOptions::isValid(std::string* error) const {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!isNloptAlgorithm(algorithm))
+    return fail("unknown NLopt algorithm '" + algorithm +
+                "'; valid: " + joinedNames(nloptAlgorithmNames()));
+  if (!compiledIn(algorithm))
+    return fail("NLopt algorithm " + algorithm + " is not compiled into this NLopt build");
+  if (!isNloptAlgorithm(local))
+    return fail("unknown NLopt local algorithm '" + local +
+                "'; valid: " + joinedNames(nloptAlgorithmNames()));
+  if (nloptAlgorithmUsesLocal(local) || !compiledIn(local))
+    return fail("nlopt: local must be a compiled-in algorithm that needs no local optimiser (got " +
+                local + ")");
+  if (!(bound_radius > 0.0 && std::isfinite(bound_radius)))
+    return fail("nlopt: bound_radius must be > 0 rad/s");
+  if (!(initial_step >= 0.0 && std::isfinite(initial_step)))
+    return fail("nlopt: initial_step must be >= 0 rad/s");
+  if (!(init_perturbation >= 0.0 && std::isfinite(init_perturbation)))
+    return fail("nlopt: init_perturbation must be >= 0 rad/s");
+  if (!(xtol_rel >= 0.0) || !(xtol_abs >= 0.0) || !(ftol_rel >= 0.0) || !(ftol_abs >= 0.0))
+    return fail("nlopt: tolerances (xtol_rel, xtol_abs, ftol_rel, ftol_abs) must be >= 0");
+  if (std::isnan(stopval)) return fail("nlopt: stopval must be a number");
+  if (!(fd_step > 0.0 && std::isfinite(fd_step))) return fail("nlopt: fd_step must be > 0 rad/s");
+  if (population < 0) return fail("nlopt: population must be >= 0");
+  return true;
+}
+
+void NloptOptions::set(const std::string& key, const std::string& value) {
+  static const std::pair<const char*, double NloptOptions::*> kNumbers[] = {
+      {"bound_radius", &NloptOptions::bound_radius},
+      {"initial_step", &NloptOptions::initial_step},
+      {"init_perturbation", &NloptOptions::init_perturbation},
+      {"xtol_rel", &NloptOptions::xtol_rel},
+      {"xtol_abs", &NloptOptions::xtol_abs},
+      {"ftol_rel", &NloptOptions::ftol_rel},
+      {"ftol_abs", &NloptOptions::ftol_abs},
+      {"stopval", &NloptOptions::stopval},
+      {"fd_step", &NloptOptions::fd_step}};
+  for (const auto& [name, field] : kNumbers) {
+    if (key == name) {
+      this->*field = parseDouble(key, value);
+      return;
+    }
+  }
+  if (key == "local") {
+    if (!isNloptAlgorithm(value))
+      throw InputError("option 'local': unknown NLopt algorithm '" + value +
+                       "'; valid: " + joinedNames(nloptAlgorithmNames()));
+    local = value;
+  } else if (key == "gradient") {
+    if (value != "forward" && value != "central")
+      throw InputError("option 'gradient': '" + value + "' is not forward or central");
+    gradient = value == "forward" ? FiniteDifference::kForward : FiniteDifference::kCentral;
+  } else if (key == "population") {
+    population = static_cast<int>(parseInteger(key, value, 0, 1000000));
+  } else {
+    throw InputError("unknown option '" + key + "' for nlopt; valid: " + joined(toMap()));
+  }
+}
+
+std::map<std::string, std::string> NloptOptions::toMap() const {
+  return {{"local", local},
+          {"bound_radius", fmt(bound_radius)},
+          {"initial_step", fmt(initial_step)},
+          {"init_perturbation", fmt(init_perturbation)},
+          {"xtol_rel", fmt(xtol_rel)},
+          {"xtol_abs", fmt(xtol_abs)},
+          {"ftol_rel", fmt(ftol_rel)},
+          {"ftol_abs", fmt(ftol_abs)},
+          {"stopval", fmt(stopval)},
+          {"gradient", gradient == FiniteDifference::kCentral ? "central" : "forward"},
+          {"fd_step", fmt(fd_step)},
+          {"population", std::to_string(population)}};
+}
+
+// ---- the method -----------------------------------------------------------------------------
+
+NloptMethod::NloptMethod(NloptOptions options) : options_(std::move(options)) {
+  std::string why;
+  if (!options_.isValid(&why)) throw InputError(why);
+}
+
+namespace {
+
+// What the objective callback needs; NLopt passes it back as f_data.
+struct NloptRun {
+  const Problem* problem = nullptr;
+  ProblemWorkspace* ws = nullptr;
+  TrialBook* book = nullptr;
+  const Summary* summary = nullptr;
+  long rollout_cap = 0;
+  nlopt_opt opt = nullptr;
+  bool central = true;
+  double h = 1e-3;
+  ForcedStop forced = ForcedStop::kNone;
+  double last_f = HUGE_VAL;
+  long gradients = 0;
+  std::exception_ptr error;
+  Eigen::VectorXd xp;
+
+  void stop(ForcedStop why) {
+    if (forced == ForcedStop::kNone) forced = why;
+    nlopt_force_stop(opt);
+  }
+  ForcedStop outOfBudget() const {
+    return book->timeUp() ? ForcedStop::kTimeLimit : ForcedStop::kBudget;
+  }
+  double objectiveAt(const Eigen::VectorXd& x) {
+    const double f = -problem->evaluate(x, *ws).reward.total;
+    book->countRollout();
+    return f;
+  }
+};
+
+double nloptObjective(unsigned n, const double* x, double* grad, void* data) {
+  NloptRun& run = *static_cast<NloptRun*>(data);
+  if (grad) std::fill(grad, grad + n, 0.0);
+  try {
+    // After a forced stop NLopt (or a local optimiser inside MLSL) may still call: no rollout.
+    if (run.forced != ForcedStop::kNone || run.error) {
+      nlopt_force_stop(run.opt);
+      return run.last_f;
+    }
+    if (!run.book->canTrial()) {
+      run.stop(run.outOfBudget());
+      return run.last_f;
+    }
+    const Eigen::Map<const Eigen::VectorXd> xv(x, n);
+    const Rollout& r = run.problem->evaluate(xv, *run.ws);
+    const double f = -r.reward.total;
+    run.last_f = f;
+    if (run.book->recordTrial(xv, r)) {
+      run.stop(ForcedStop::kSuccess);
+      return f;
+    }
+    if (!grad) return f;
+    const long cost = static_cast<long>(n) * (run.central ? 2 : 1);
+    if (run.rollout_cap - run.summary->rollouts < cost) {
+      run.stop(ForcedStop::kBudget);
+      return f;
+    }
+    for (unsigned i = 0; i < n; ++i) {
+      if (!run.book->canRollout()) {  // only the wall time can end it here
+        std::fill(grad, grad + n, 0.0);
+        run.stop(run.outOfBudget());
+        return f;
+      }
+      run.xp = xv;
+      run.xp[i] = x[i] + run.h;
+      const double fp = run.objectiveAt(run.xp);
+      if (run.central) {
+        run.xp[i] = x[i] - run.h;
+        const double fm = run.objectiveAt(run.xp);
+        grad[i] = (fp - fm) / (2.0 * run.h);
+      } else {
+        grad[i] = (fp - f) / run.h;
+      }
+    }
+    ++run.gradients;
+    return f;
+  } catch (...) {
+    // Exceptions must not cross NLopt's C frames: stop, and rethrow after nlopt_optimize.
+    run.error = std::current_exception();
+    nlopt_force_stop(run.opt);
+    return HUGE_VAL;
+  }
+}
+
+void applyTolerances(nlopt_opt o, const NloptOptions& opt, int n) {
+  nlopt_set_xtol_rel(o, opt.xtol_rel);
+  if (opt.xtol_abs > 0.0) nlopt_set_xtol_abs1(o, opt.xtol_abs);
+  nlopt_set_ftol_rel(o, opt.ftol_rel);
+  nlopt_set_ftol_abs(o, opt.ftol_abs);
+  if (opt.initial_step > 0.0) {
+    // BOBYQA refuses a step larger than half the box: keep every algorithm's step inside it.
+    std::vector<double> dx(n, std::min(opt.initial_step, 0.5 * opt.bound_radius));
+    nlopt_set_initial_step(o, dx.data());
+  }
+}
+
+}  // namespace
+
+Summary NloptMethod::solve(const Problem& problem, const Budget& budget, Rng& rng) const {
+  Summary s;
+  s.method = name();
+  TrialBook book(budget, s);
+  const int n = problem.parameterCount();
+  Eigen::VectorXd lo, hi;
+  problem.parameterBounds(options_.bound_radius, lo, hi);
+
+  // The seeded start: the model's means plus a small perturbation, inside the box.
+  Eigen::VectorXd x = problem.initialParameters();
+  if (options_.init_perturbation > 0.0)
+    for (int i = 0; i < n; ++i) x[i] += options_.init_perturbation * rng.normal();
+  x = x.cwiseMax(lo).cwiseMin(hi);
+  const unsigned long nlopt_seed = static_cast<unsigned long>(rng.next());
+
+  const nlopt_algorithm alg = algorithmOf(options_.algorithm);
+  OptPtr opt(nlopt_create(alg, static_cast<unsigned>(n)));
+  checkArgument(opt != nullptr, "nlopt_create failed for " + options_.algorithm);
+  auto ws = problem.makeWorkspace();
+  NloptRun run;
+  run.problem = &problem;
+  run.ws = ws.get();
+  run.book = &book;
+  run.summary = &s;
+  run.rollout_cap = budget.rolloutCap();
+  run.opt = opt.get();
+  run.central = options_.gradient == FiniteDifference::kCentral;
+  run.h = options_.fd_step;
+  run.xp.resize(n);
+
+  nlopt_set_min_objective(opt.get(), nloptObjective, &run);
+  nlopt_set_lower_bounds(opt.get(), lo.data());
+  nlopt_set_upper_bounds(opt.get(), hi.data());
+  applyTolerances(opt.get(), options_, n);
+  if (std::isfinite(options_.stopval)) nlopt_set_stopval(opt.get(), options_.stopval);
+  // A safety net only: the objective enforces the budget exactly before every rollout.
+  nlopt_set_maxeval(opt.get(), static_cast<int>(std::min<long>(budget.max_trials, INT_MAX)));
+  if (budget.max_wall_time_s > 0.0) nlopt_set_maxtime(opt.get(), budget.max_wall_time_s);
+  if (options_.population > 0)
+    nlopt_set_population(opt.get(), static_cast<unsigned>(options_.population));
+  const bool uses_local = nloptAlgorithmUsesLocal(options_.algorithm);
+  if (uses_local) {
+    OptPtr local(nlopt_create(algorithmOf(options_.local), static_cast<unsigned>(n)));
+    checkArgument(local != nullptr, "nlopt_create failed for " + options_.local);
+    applyTolerances(local.get(), options_, n);
+    nlopt_set_local_optimizer(opt.get(), local.get());  // NLopt keeps a copy
+  }
+  const bool stochastic = nloptAlgorithmIsStochastic(options_.algorithm) ||
+                          (uses_local && nloptAlgorithmIsStochastic(options_.local));
+
+  double minf = HUGE_VAL;
+  nlopt_result result;
+  if (stochastic) {
+    std::lock_guard<std::mutex> lock(nloptRandomMutex());
+    nlopt_srand(nlopt_seed);
+    result = nlopt_optimize(opt.get(), x.data(), &minf);
+  } else {
+    result = nlopt_optimize(opt.get(), x.data(), &minf);
+  }
+  if (run.error) std::rethrow_exception(run.error);
+
+  const Status status = nloptStatus(result, run.forced);
+  std::string message;
+  const std::string code = nloptResultName(result);
+  switch (status) {
+    case Status::kBudgetExhausted:
+      message = "rollout budget exhausted without success (" + code + ")";
+      break;
+    case Status::kTimeLimit:
+      message = "wall-time cap reached (" + code + ")";
+      break;
+    case Status::kConverged:
+      message = "NLopt converged without success (" + code + ")";
+      break;
+    case Status::kFailure: {
+      const char* err = nlopt_get_errmsg(opt.get());
+      message = "NLopt failed: " + code + (err ? std::string(": ") + err : std::string());
+      break;
+    }
+    default:
+      message = code;
+      break;
+  }
+  s.final_params = x;
+  s.properties["nlopt_result"] = static_cast<double>(result);
+  s.properties["forced_stop"] = static_cast<double>(static_cast<int>(run.forced));
+  s.properties["nlopt_evaluations"] = static_cast<double>(nlopt_get_numevals(opt.get()));
+  s.properties["gradient_evaluations"] = static_cast<double>(run.gradients);
+  s.properties["final_objective"] = minf;
+  book.finish(status, message);
+  return s;
+}
+
+}  // namespace imitate

@@ -1,0 +1,130 @@
+// GhostProgramme: the ghost rollout ignores contact, the segments cover every step once, the
+// clearance constraints match brute-force distance queries, and the contact-model fallback agrees
+// with the world.
+#include "imitate/baselines/ghost_programme.hpp"
+
+#include <gtest/gtest.h>
+
+#include "imitate/collision/scene.hpp"
+#include "imitate/core/random.hpp"
+#include "imitate/experiments/problem_setup.hpp"
+#include "quadratic_problem.hpp"
+
+namespace imitate {
+namespace {
+
+struct SceneCase {
+  ResolvedProblem rp;
+  std::shared_ptr<const CollisionWorld> world;
+};
+
+const SceneCase& scene() {
+  static const SceneCase c = [] {
+    ProblemSetup setup;
+    setup.start_index = 15;
+    SceneCase s;
+    s.rp = resolveProblem(setup);
+    s.world = std::make_shared<const CollisionWorld>(*s.rp.scene);
+    return s;
+  }();
+  return c;
+}
+
+TEST(GhostProgramme, WithoutClearanceSourceOnlyTheFinalDistanceIsConstrained) {
+  const auto c = testing_baselines::makeQuadraticCase();
+  const GhostProgramme gp(*c.problem, nullptr);
+  EXPECT_EQ(gp.constraints(), 1);
+  EXPECT_FALSE(gp.hasClearance());
+  EXPECT_DOUBLE_EQ(gp.finalBound(), 0.8 * c.problem->options().success_epsilon);
+  auto ws = gp.makeWorkspace();
+  Eigen::VectorXd g(1);
+  double f = 0.0;
+  gp.evaluate(c.optimum, ws, f, g);
+  auto pws = c.problem->makeWorkspace();
+  const Rollout& r = c.problem->evaluate(c.optimum, *pws);
+  EXPECT_DOUBLE_EQ(f, -r.reward.deviation);
+  EXPECT_DOUBLE_EQ(g[0], r.final_distance);
+  EXPECT_TRUE(std::isinf(gp.clearance(c.problem->start(), ws)));
+}
+
+TEST(GhostProgramme, SegmentsCoverEveryStepOnce) {
+  const Problem& p = *scene().rp.problem;
+  for (int m : {1, 7, 20, p.steps(), p.steps() + 50}) {
+    GhostProgrammeOptions o;
+    o.constraint_points = m;
+    const GhostProgramme gp(p, scene().world.get(), o);
+    ASSERT_EQ(gp.segments(), std::min(m, p.steps()));
+    int next = 1;
+    for (int i = 0; i < gp.segments(); ++i) {
+      const auto [first, last] = gp.segment(i);
+      EXPECT_EQ(first, next) << m << " " << i;
+      EXPECT_GE(last, first);
+      next = last + 1;
+    }
+    EXPECT_EQ(next, p.steps() + 1);
+    o.segment_min = false;
+    const GhostProgramme ends(p, scene().world.get(), o);
+    for (int i = 0; i < ends.segments(); ++i)
+      EXPECT_EQ(ends.segment(i).first, ends.segment(i).second);
+  }
+  EXPECT_THROW(GhostProgramme(p, nullptr, GhostProgrammeOptions{0}), std::invalid_argument);
+}
+
+TEST(GhostProgramme, TheGhostPassesThroughAndTheConstraintsMatchBruteForce) {
+  const SceneCase& sc = scene();
+  const Problem& p = *sc.rp.problem;
+  const GhostProgramme gp(p, sc.world.get());
+  ASSERT_EQ(gp.constraints(), 21);
+  auto ws = gp.makeWorkspace();
+  Eigen::VectorXd g(gp.constraints());
+  double f = 0.0;
+  gp.evaluate(p.initialParameters(), ws, f, g);
+  // The block rollout stops at the plate; the ghost goes through it and reaches the goal.
+  auto pws = p.makeWorkspace();
+  const Rollout& blocked = p.evaluate(p.initialParameters(), *pws);
+  EXPECT_TRUE(blocked.collided);
+  EXPECT_LT(g[0], p.options().success_epsilon);
+  EXPECT_LT(g[0], blocked.final_distance);
+  EXPECT_LT(g.tail(20).minCoeff(), 0.0) << "the ghost should penetrate the plate";
+  EXPECT_GE(f, 0.0);
+  // Brute force: the exact signed distance of every ghost posture, minimised per segment.
+  const Trajectory traj = ws.problem->rollout.traj;
+  auto cws = sc.world->makeWorkspace();
+  const double horizon = GhostProgrammeOptions{}.clearance_horizon;
+  for (int i = 0; i < gp.segments(); ++i) {
+    const auto [first, last] = gp.segment(i);
+    double c = std::numeric_limits<double>::infinity();
+    for (int k = first; k <= last; ++k)
+      c = std::min(c, sc.world->distance(traj.q.col(k), cws, QueryOptions{false}).distance);
+    if (c < horizon) {
+      EXPECT_NEAR(g[1 + i], c, 1e-6) << "segment " << i;
+    } else {
+      EXPECT_GE(g[1 + i], horizon) << "segment " << i;
+    }
+  }
+}
+
+TEST(GhostProgramme, TheContactModelFallbackAgreesWithTheWorld) {
+  const SceneCase& sc = scene();
+  const Problem& p = *sc.rp.problem;
+  GhostProgrammeOptions o;
+  o.clearance_horizon = std::numeric_limits<double>::infinity();
+  const GhostProgramme with_world(p, sc.world.get(), o), with_contact(p, nullptr, o);
+  ASSERT_EQ(with_contact.constraints(), 21);
+  auto a = with_world.makeWorkspace();
+  auto b = with_contact.makeWorkspace();
+  Eigen::VectorXd ga(21), gb(21);
+  double fa, fb;
+  Rng rng(5);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd mu = p.initialParameters();
+    for (int i = 0; i < mu.size(); ++i) mu[i] += 0.2 * rng.normal();
+    with_world.evaluate(mu, a, fa, ga);
+    with_contact.evaluate(mu, b, fb, gb);
+    EXPECT_EQ(fa, fb);
+    EXPECT_LT((ga - gb).cwiseAbs().maxCoeff(), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace imitate
