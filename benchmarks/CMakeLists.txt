@@ -9,3 +9,7 @@ function(imitate_add_benchmark name)
 endfunction()
 
 imitate_add_benchmark(bench_core SOURCES bench_core.cpp LIBS imitate::core)
+
+imitate_add_benchmark(bench_collision SOURCES bench_collision.cpp LIBS imitate::collision)
+
+imitate_add_benchmark(bench_baselines SOURCES bench_baselines.cpp LIBS imitate::baselines)

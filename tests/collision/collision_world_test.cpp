@@ -9,6 +9,7 @@
 
 #include <thread>
 
+#include "alloc_counter.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/random.hpp"
 
@@ -30,9 +31,8 @@ CollisionWorld probeWorld(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
   double length = 0.1;
   if ((b - a).norm() > 0.0) {
     length = (b - a).norm();
-    base.linear() =
-        Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), (b - a) / length)
-            .toRotationMatrix();
+    base.linear() = Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), (b - a) / length)
+                        .toRotationMatrix();
     g.links = {{"probe", 0, 1, radius}};
   } else {
     g.links = {{"probe", 0, 0, radius}};
@@ -112,8 +112,8 @@ TEST(CollisionWorldTest, EdgesAndCorners) {
   // corner along its diagonal.
   const double rc = 0.02;
   const Eigen::Vector3d off(-kHalf.x() - 0.03, kHalf.y() + 0.04, 0.0);
-  EXPECT_NEAR(probeDistance(off + Eigen::Vector3d(0, 0, -0.1), off + Eigen::Vector3d(0, 0, 0.1),
-                            rc, testBox()),
+  EXPECT_NEAR(probeDistance(off + Eigen::Vector3d(0, 0, -0.1), off + Eigen::Vector3d(0, 0, 0.1), rc,
+                            testBox()),
               0.05 - rc, kTol);
   const Eigen::Vector3d c(-kHalf.x(), -kHalf.y(), kHalf.z());
   const Eigen::Vector3d diag = Eigen::Vector3d(-1, -1, 1).normalized();
@@ -136,9 +136,9 @@ TEST(CollisionWorldTest, PenetrationDepthIsNegativeDistance) {
   // Capsule into the +y face by 5 mm: libccd's EPA.
   const double rc = 0.02;
   const double y = kHalf.y() + rc - 0.005;
-  EXPECT_NEAR(probeDistance(Eigen::Vector3d(-0.05, y, 0.0), Eigen::Vector3d(0.05, y, 0.0), rc,
-                            testBox()),
-              -0.005, kTol);
+  EXPECT_NEAR(
+      probeDistance(Eigen::Vector3d(-0.05, y, 0.0), Eigen::Vector3d(0.05, y, 0.0), rc, testBox()),
+      -0.005, kTol);
 }
 
 TEST(CollisionWorldTest, RotatedBoxGivesTheSameDistances) {
@@ -162,9 +162,9 @@ TEST(CollisionWorldTest, SphereAndCapsuleObstacles) {
   const Eigen::Vector3d a(0.3, -0.2, 0.1), b(0.3, 0.2, 0.1);
   EXPECT_NEAR(probeDistance(a, b, 0.02, ball), 0.1 - 0.05 - 0.02, kTol);
   // In penetration (exact, analytic): 0.04 from the centre.
-  EXPECT_NEAR(probeDistance(a - Eigen::Vector3d(0, 0, 0.06), b - Eigen::Vector3d(0, 0, 0.06),
-                            0.02, ball),
-              0.04 - 0.07, kTol);
+  EXPECT_NEAR(
+      probeDistance(a - Eigen::Vector3d(0, 0, 0.06), b - Eigen::Vector3d(0, 0, 0.06), 0.02, ball),
+      0.04 - 0.07, kTol);
   // Capsule obstacle along z at x = 0.3; link segment along y at distance 0.12 in x.
   const Obstacle rod =
       Obstacle::capsule("rod", Eigen::Vector3d(0.3, 0.0, 0.0), 0.03, 0.2, Eigen::Vector3d::Zero());
@@ -174,9 +174,9 @@ TEST(CollisionWorldTest, SphereAndCapsuleObstacles) {
   const Eigen::Vector3d e(0.3, -0.1, 0.2), f(0.3, 0.1, 0.2);
   EXPECT_NEAR(probeDistance(e, f, 0.02, rod), 0.1 - 0.05, kTol);
   // Capsule-capsule penetration is exact too.
-  EXPECT_NEAR(probeDistance(Eigen::Vector3d(0.34, -0.1, 0.0), Eigen::Vector3d(0.34, 0.1, 0.0), 0.02,
-                            rod),
-              0.04 - 0.05, kTol);
+  EXPECT_NEAR(
+      probeDistance(Eigen::Vector3d(0.34, -0.1, 0.0), Eigen::Vector3d(0.34, 0.1, 0.0), 0.02, rod),
+      0.04 - 0.05, kTol);
 }
 
 TEST(CollisionWorldTest, WithoutObstaclesEverythingIsFree) {
@@ -199,17 +199,20 @@ Scene clutteredScene() {
   s.table_height = -0.3;
   Rng rng(11);
   for (int k = 0; k < 9; ++k) {
-    const Eigen::Vector3d c(rng.uniform(-0.05, 0.3), rng.uniform(-0.3, 0.2), rng.uniform(-0.3, 0.1));
+    const Eigen::Vector3d c(rng.uniform(-0.05, 0.3), rng.uniform(-0.3, 0.2),
+                            rng.uniform(-0.3, 0.1));
     const Eigen::Vector3d rpy(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
     const std::string name = "o" + std::to_string(k);
     if (k % 3 == 0) {
       s.obstacles.push_back(Obstacle::box(
-          name, c, Eigen::Vector3d(rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1)),
+          name, c,
+          Eigen::Vector3d(rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1), rng.uniform(0.01, 0.1)),
           rpy));
     } else if (k % 3 == 1) {
       s.obstacles.push_back(Obstacle::sphere(name, c, rng.uniform(0.01, 0.05)));
     } else {
-      s.obstacles.push_back(Obstacle::capsule(name, c, rng.uniform(0.01, 0.03), rng.uniform(0.02, 0.1), rpy));
+      s.obstacles.push_back(
+          Obstacle::capsule(name, c, rng.uniform(0.01, 0.03), rng.uniform(0.02, 0.1), rpy));
     }
   }
   return s;
@@ -217,7 +220,8 @@ Scene clutteredScene() {
 
 Eigen::VectorXd randomPosture(const ArmModel& arm, Rng& rng) {
   Eigen::VectorXd q(arm.dof());
-  for (int j = 0; j < arm.dof(); ++j) q[j] = rng.uniform(arm.limits().lower[j], arm.limits().upper[j]);
+  for (int j = 0; j < arm.dof(); ++j)
+    q[j] = rng.uniform(arm.limits().lower[j], arm.limits().upper[j]);
   return q;
 }
 
@@ -245,13 +249,18 @@ TEST(CollisionWorldTest, CullingNeverChangesAnAnswer) {
       ASSERT_EQ(on.links[i].point_on_link, off.links[i].point_on_link) << t;
       ASSERT_EQ(on.links[i].point_on_obstacle, off.links[i].point_on_obstacle) << t;
     }
-    const bool col = w.collides(q, ws_on, {true});
-    ASSERT_EQ(col, w.collides(q, ws_off, {false})) << t;
+    const bool col = w.collides(q, ws_on, {true, true});
+    ASSERT_EQ(col, w.collides(q, ws_off, {false, false})) << t;
+    ASSERT_EQ(col, w.collides(q, ws_on, {true, false})) << t;
     hits += col;
-    w.linkClearances(q, ws_on, std::numeric_limits<double>::infinity(), true, c_on, {true});
-    w.linkClearances(q, ws_off, std::numeric_limits<double>::infinity(), true, c_off, {false});
+    const double inf = std::numeric_limits<double>::infinity();
+    // Culled, FCL only: bit for bit; culled with closed forms: the same up to rounding.
+    w.linkClearances(q, ws_on, inf, true, c_on, {true, false});
+    w.linkClearances(q, ws_off, inf, true, c_off, {false, false});
     for (int i = 0; i < w.linkCount(); ++i) ASSERT_EQ(c_on[i], on.links[i].distance);
     ASSERT_EQ(c_on, c_off);
+    w.linkClearances(q, ws_on, inf, true, c_on, {true, true});
+    for (int i = 0; i < w.linkCount(); ++i) ASSERT_NEAR(c_on[i], c_off[i], 1e-9) << t;
   }
   // The sample covers both outcomes, and culling saves most narrow-phase calls.
   EXPECT_GT(hits, 100);
@@ -273,14 +282,14 @@ TEST(CollisionWorldTest, LinkClearancesAreExactBelowTheHorizonAndBoundsAbove) {
       for (int i = 0; i < w.linkCount(); ++i) {
         const double exact = d.links[i].distance;
         if (c[i] < horizon) {
-          ASSERT_EQ(c[i], exact) << t;
+          ASSERT_NEAR(c[i], exact, 1e-9) << t;  // closed form or FCL
         } else {
           ASSERT_LE(c[i], exact + 1e-5) << t;  // FCL's distance error
         }
         if (exact >= 0.0) {
           ASSERT_EQ(fast[i], c[i]) << t;
-        } else {  // -inf, or the exact value where it costs nothing (capsule-capsule)
-          ASSERT_LE(fast[i], exact) << t;
+        } else {  // -inf, or the exact value where it costs nothing (closed forms)
+          ASSERT_LE(fast[i], exact + 1e-9) << t;
         }
       }
     }
@@ -357,6 +366,25 @@ TEST(CollisionWorldTest, ParallelQueriesMatchSerialBitForBit) {
     for (size_t i = 0; i < serial.size(); ++i) ASSERT_EQ(dist[k][i], serial[i]) << k << " " << i;
     EXPECT_EQ(col[k], serial_col);
   }
+}
+
+TEST(CollisionWorldTest, QueriesSettledInClosedFormAllocateNothing) {
+  const CollisionWorld w(clutteredScene());
+  CollisionWorkspace ws(w);
+  Rng rng(19);
+  std::vector<Eigen::VectorXd> qs;
+  for (int t = 0; t < 500; ++t) qs.push_back(randomPosture(w.arm(), rng));
+  Eigen::VectorXd c(w.linkCount());
+  const long narrow0 = ws.narrowPhaseCalls();
+  const long before = test::allocationCount();
+  int hits = 0;
+  for (const auto& q : qs) {
+    hits += w.collides(q, ws);
+    w.linkClearances(q, ws, 0.05, false, c);
+  }
+  EXPECT_EQ(test::allocationCount() - before, 0);
+  EXPECT_EQ(ws.narrowPhaseCalls(), narrow0);  // nothing needed FCL
+  EXPECT_GT(hits, 10);
 }
 
 TEST(CollisionWorldTest, MisuseThrows) {

@@ -35,7 +35,8 @@ TEST(ObstacleTest, RpyIsYawPitchRollAboutFixedAxes) {
                                        .toRotationMatrix();
   EXPECT_TRUE(rpyToRotation(Eigen::Vector3d(r, p, y)).isApprox(expected, 1e-15));
   // Yaw alone turns x toward y.
-  const Eigen::Vector3d x = rpyToRotation(Eigen::Vector3d(0, 0, M_PI / 2)) * Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d x =
+      rpyToRotation(Eigen::Vector3d(0, 0, M_PI / 2)) * Eigen::Vector3d::UnitX();
   EXPECT_NEAR((x - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-15);
 }
 
@@ -47,12 +48,10 @@ TEST(ObstacleTest, PoseHasCentreAndRotation) {
 }
 
 TEST(ObstacleTest, BoundingRadii) {
-  EXPECT_DOUBLE_EQ(Obstacle::box("b", Eigen::Vector3d::Zero(), Eigen::Vector3d(2, 3, 6))
-                       .boundingRadius(),
-                   3.5);
+  EXPECT_DOUBLE_EQ(
+      Obstacle::box("b", Eigen::Vector3d::Zero(), Eigen::Vector3d(2, 3, 6)).boundingRadius(), 3.5);
   EXPECT_DOUBLE_EQ(Obstacle::sphere("s", Eigen::Vector3d::Zero(), 0.2).boundingRadius(), 0.2);
-  EXPECT_DOUBLE_EQ(Obstacle::capsule("c", Eigen::Vector3d::Zero(), 0.1, 0.4).boundingRadius(),
-                   0.3);
+  EXPECT_DOUBLE_EQ(Obstacle::capsule("c", Eigen::Vector3d::Zero(), 0.1, 0.4).boundingRadius(), 0.3);
 }
 
 TEST(ObstacleTest, ValidationNamesTheProblem) {
@@ -67,8 +66,7 @@ TEST(ObstacleTest, ValidationNamesTheProblem) {
   EXPECT_THAT(why, HasSubstr("length"));
   EXPECT_FALSE(Obstacle::sphere("", Eigen::Vector3d::Zero(), 0.1).isValid(&why));
   EXPECT_THAT(why, HasSubstr("name"));
-  EXPECT_FALSE(
-      Obstacle::sphere("s", Eigen::Vector3d(0, std::nan(""), 0), 0.1).isValid(&why));
+  EXPECT_FALSE(Obstacle::sphere("s", Eigen::Vector3d(0, std::nan(""), 0), 0.1).isValid(&why));
   EXPECT_THAT(why, HasSubstr("center"));
 }
 

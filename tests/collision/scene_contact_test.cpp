@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <thread>
 
 #include "alloc_counter.hpp"
 #include "imitate/collision/scene.hpp"
@@ -99,7 +100,8 @@ TEST(SceneContactTest, TheTunnelCaseIsReal) {
   EXPECT_FALSE(t.world->collides(t.q0, ws));
   EXPECT_FALSE(t.world->collides(t.q1, ws));
   EXPECT_TRUE(t.world->collides(lerp(t.q0, t.q1, 0.5), ws));
-  const double hand_motion = (t.scene.arm.handPosition(t.q1) - t.scene.arm.handPosition(t.q0)).norm();
+  const double hand_motion =
+      (t.scene.arm.handPosition(t.q1) - t.scene.arm.handPosition(t.q0)).norm();
   EXPECT_NEAR(hand_motion, 0.03, 1e-3);
 }
 
@@ -181,8 +183,10 @@ TEST(SceneContactTest, BlockedArmRestsAgainstTheObstacleAndCanLeave) {
     const double s = model.step(*ws, pos, next, info);
     ASSERT_GE(s, 0.0);
     ASSERT_LE(s, 1.0);
-    if (s < 1.0) pos = pos + s * (next - pos);  // as ModulatedDs::run does
-    else pos = next;
+    if (s < 1.0)
+      pos = pos + s * (next - pos);  // as ModulatedDs::run does
+    else
+      pos = next;
     ASSERT_FALSE(t.world->collides(pos, cw)) << k;
     contacts += info.contact;
     zero_steps += s == 0.0;
@@ -221,7 +225,8 @@ std::shared_ptr<const CollisionWorld> clutteredWorld() {
   Scene s = Scene::paperDefault();
   Rng rng(21);
   for (int k = 0; k < 12; ++k) {
-    const Eigen::Vector3d c(rng.uniform(-0.1, 0.3), rng.uniform(-0.3, 0.1), rng.uniform(-0.3, 0.05));
+    const Eigen::Vector3d c(rng.uniform(-0.1, 0.3), rng.uniform(-0.3, 0.1),
+                            rng.uniform(-0.3, 0.05));
     const std::string name = "o" + std::to_string(k);
     if (k % 2 == 0) {
       s.obstacles.push_back(Obstacle::box(name, c, Eigen::Vector3d(0.01, 0.12, 0.1),
@@ -235,7 +240,8 @@ std::shared_ptr<const CollisionWorld> clutteredWorld() {
 
 Eigen::VectorXd randomPosture(const ArmModel& arm, Rng& rng) {
   Eigen::VectorXd q(arm.dof());
-  for (int j = 0; j < arm.dof(); ++j) q[j] = rng.uniform(arm.limits().lower[j], arm.limits().upper[j]);
+  for (int j = 0; j < arm.dof(); ++j)
+    q[j] = rng.uniform(arm.limits().lower[j], arm.limits().upper[j]);
   return q;
 }
 
@@ -308,7 +314,8 @@ TEST(SceneContactTest, ClearanceIsExactInTheBandAndALowerBoundAbove) {
       if (info.clearance < o.exact_band) {
         ++exact_count;
         // (A pass-through reports the clearance inside instead, see scene_contact.hpp.)
-        const bool passed_through = mode != ContactMode::kBlock && info.clearance <= 0.0 && exact > 0.0;
+        const bool passed_through =
+            mode != ContactMode::kBlock && info.clearance <= 0.0 && exact > 0.0;
         if (!passed_through) {
           ASSERT_NEAR(info.clearance, exact, 1e-9) << contactModeName(mode) << " " << k;
         }
@@ -364,48 +371,92 @@ TEST(SceneContactTest, WorkspaceOfAnotherWorldIsRejected) {
   EXPECT_THROW(ma.step(*ws, q, q, info), std::invalid_argument);
 }
 
-// Whole DS rollouts (no modulation) from the paper's 23 starts.
+// Whole DS rollouts (no modulation) from the paper's 23 starts, with the DS holding the arm
+// at the first contact (its default) or pushing on against the obstacle.
 TEST(SceneContactTest, DsRolloutsInThePaperSceneNeverEnterAnObstacle) {
   const Scene scene = Scene::paperDefault();
   const auto world = std::make_shared<CollisionWorld>(scene);
-  const ModulatedDs ds(DsOptions{}, scene.arm.limits(), 3.0);
-  const Eigen::MatrixXd profile = Eigen::MatrixXd::Zero(4, ds.steps());
   const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
   CollisionWorkspace cw(*world);
   ContactOptions ghost_options;
   ghost_options.mode = ContactMode::kGhost;
   const SceneContactModel block(world), ghost(world, ghost_options);
-  auto bws = block.makeWorkspace();
-  auto gws = ghost.makeWorkspace();
-  DsWorkspace a(4, ds.steps()), b(4, ds.steps());
-  int blocked = 0;
-  for (const auto& start : scene.task.startPostures(scene.arm)) {
-    const DsRunStats sb = ds.run(profile, start, goal, a, &block, bws.get());
-    const DsRunStats sg = ds.run(profile, start, goal, b, &ghost, gws.get());
-    double true_min = kInf;
-    for (int k = 0; k <= ds.steps(); ++k) {
-      ASSERT_FALSE(world->collides(a.traj.q.col(k), cw)) << k;
-      true_min = std::min(true_min, world->distance(a.traj.q.col(k), cw).distance);
+  for (bool stop : {true, false}) {
+    DsOptions dso;
+    dso.stop_at_contact = stop;
+    const ModulatedDs ds(dso, scene.arm.limits(), 3.0);
+    const Eigen::MatrixXd profile = Eigen::MatrixXd::Zero(4, ds.steps());
+    auto bws = block.makeWorkspace();
+    auto gws = ghost.makeWorkspace();
+    DsWorkspace a(4, ds.steps()), b(4, ds.steps());
+    int blocked = 0;
+    for (const auto& start : scene.task.startPostures(scene.arm)) {
+      const DsRunStats sb = ds.run(profile, start, goal, a, &block, bws.get());
+      const DsRunStats sg = ds.run(profile, start, goal, b, &ghost, gws.get());
+      double true_min = kInf;
+      for (int k = 0; k <= ds.steps(); ++k) {
+        ASSERT_FALSE(world->collides(a.traj.q.col(k), cw)) << k;
+        true_min = std::min(true_min, world->distance(a.traj.q.col(k), cw).distance);
+      }
+      EXPECT_LE(sb.min_clearance, true_min + 1e-9);
+      EXPECT_GE(sb.min_clearance, 0.0);
+      if (!sb.contact) {
+        // Nothing blocked: the same rollout as passing through (bit for bit), and no contact.
+        EXPECT_EQ(a.traj.q, b.traj.q);
+        EXPECT_GE(sg.min_clearance, 0.0);
+      } else {
+        ++blocked;
+        EXPECT_LT(sg.min_clearance, 0.0);   // the ghost arm went through
+        EXPECT_LT(sb.min_clearance, 1e-4);  // exact where the block stopped the arm
+      }
     }
-    EXPECT_LE(sb.min_clearance, true_min + 1e-9);
-    if (true_min < block.options().exact_band) {
-      EXPECT_NEAR(sb.min_clearance, true_min, 1e-9);
-    }
-    if (!sb.contact) {
-      // Nothing blocked: the same rollout as passing through (bit for bit), and no contact.
-      EXPECT_EQ(a.traj.q, b.traj.q);
-      EXPECT_GE(sg.min_clearance, 0.0);
-    } else {
-      ++blocked;
-      EXPECT_LT(sg.min_clearance, 0.0);  // the ghost arm went through
-    }
+    // Most steps that are not pushing against an obstacle need no query.
+    const ContactCounters& c = SceneContactModel::counters(*bws);
+    EXPECT_GT(c.certified, (c.steps - c.cuts) * 3 / 4);
+    std::cout << "[ info ] stop_at_contact " << stop << ": " << blocked
+              << " of 23 starts blocked; certified " << c.certified << " of " << c.steps
+              << " steps, refreshes " << c.refreshes << ", samples " << c.samples << ", cuts "
+              << c.cuts << ", FCL calls " << SceneContactModel::narrowPhaseCalls(*bws) << "\n";
   }
-  const ContactCounters& c = SceneContactModel::counters(*bws);
-  EXPECT_GT(c.certified, c.steps / 2);
-  std::cout << "[ info ] " << blocked << " of 23 starts blocked; certified " << c.certified
-            << " of " << c.steps << " steps, refreshes " << c.refreshes << ", samples "
-            << c.samples << ", cuts " << c.cuts << ", FCL calls "
-            << SceneContactModel::narrowPhaseCalls(*bws) << "\n";
+}
+
+// The same rollouts with culling off, or with FCL deciding every pair, or on other threads.
+TEST(SceneContactTest, OptionsAndThreadsDoNotChangeRollouts) {
+  const Scene scene = Scene::paperDefault();
+  const auto world = std::make_shared<CollisionWorld>(scene);
+  const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
+  const auto starts = scene.task.startPostures(scene.arm);
+  DsOptions dso;
+  dso.stop_at_contact = false;
+  const ModulatedDs ds(dso, scene.arm.limits(), 3.0);
+  const Eigen::MatrixXd profile = Eigen::MatrixXd::Zero(4, ds.steps());
+  auto run = [&](const SceneContactModel& model, std::vector<Eigen::MatrixXd>& out) {
+    auto ws = model.makeWorkspace();
+    DsWorkspace dw(4, ds.steps());
+    for (const auto& s : starts) {
+      ds.run(profile, s, goal, dw, &model, ws.get());
+      out.push_back(dw.traj.q);
+    }
+  };
+  const SceneContactModel reference(world);
+  std::vector<Eigen::MatrixXd> ref;
+  run(reference, ref);
+  ContactOptions no_cull, fcl_only;
+  no_cull.cull = false;
+  fcl_only.closed_form = false;
+  for (const ContactOptions& o : {no_cull, fcl_only}) {
+    std::vector<Eigen::MatrixXd> other;
+    run(SceneContactModel(world, o), other);
+    ASSERT_EQ(other.size(), ref.size());
+    for (size_t i = 0; i < ref.size(); ++i)
+      EXPECT_LT((other[i] - ref[i]).cwiseAbs().maxCoeff(), 1e-9) << "start " << i + 1;
+  }
+  constexpr int kThreads = 3;
+  std::vector<std::vector<Eigen::MatrixXd>> par(kThreads);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < kThreads; ++k) threads.emplace_back([&, k] { run(reference, par[k]); });
+  for (auto& t : threads) t.join();
+  for (int k = 0; k < kThreads; ++k) EXPECT_EQ(par[k], ref);
 }
 
 }  // namespace

@@ -187,7 +187,8 @@ TEST(SceneTest, UnknownFieldAndWrongVectorLength) {
   e = errorOf("obstacles:\n  - {name: s, type: sphere, center: [0.5, 0.5], radius: 0.1}\n");
   EXPECT_THAT(e, HasSubstr("obstacles[0].center"));
   EXPECT_THAT(e, HasSubstr("expected 3 numbers, got 2"));
-  e = errorOf("obstacles:\n  - {name: s, type: sphere, center: [0.5, 0.5, 0.5], size: [1, 1, 1]}\n");
+  e = errorOf(
+      "obstacles:\n  - {name: s, type: sphere, center: [0.5, 0.5, 0.5], size: [1, 1, 1]}\n");
   EXPECT_THAT(e, HasSubstr("obstacles[0].size: unknown field"));
   e = errorOf("starts:\n  postures: [[0.8, -0.3, 0.0]]\n");
   EXPECT_THAT(e, HasSubstr("starts.postures[0]"));
@@ -213,7 +214,8 @@ TEST(SceneTest, StartInsideAnObstacleNamesTheStartAndTheObstacle) {
   EXPECT_THAT(e, HasSubstr("inside obstacle 'ball'"));
   // The default start line crosses a low box as well.
   const std::string l = errorOf(
-      "obstacles:\n  - {name: wall, type: box, center: [0.13, -0.15, -0.1], size: [0.05, 0.05, 0.01]}\n");
+      "obstacles:\n  - {name: wall, type: box, center: [0.13, -0.15, -0.1], size: [0.05, 0.05, "
+      "0.01]}\n");
   EXPECT_THAT(l, HasSubstr("starts.line"));
   EXPECT_THAT(l, HasSubstr("inside obstacle 'wall'"));
 }
@@ -236,8 +238,8 @@ TEST(SceneTest, GoalInsideAnObstacleIsAnError) {
 }
 
 TEST(SceneTest, ReservedAndDuplicateNames) {
-  std::string e = errorOf(
-      "obstacles:\n  - {name: box, type: sphere, center: [0.5, 0.5, 0.5], radius: 0.01}\n");
+  std::string e =
+      errorOf("obstacles:\n  - {name: box, type: sphere, center: [0.5, 0.5, 0.5], radius: 0.01}\n");
   EXPECT_THAT(e, HasSubstr("obstacles[0].name"));
   EXPECT_THAT(e, HasSubstr("reserved"));
   e = errorOf(

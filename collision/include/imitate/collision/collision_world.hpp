@@ -1,0 +1,165 @@
+// Collision queries of the arm against a scene's obstacles: does a posture collide, and how far
+// is it from the obstacles (signed: negative distances are penetration depths).
+//
+// CollisionWorld is immutable and may be shared by any number of threads; each thread owns a
+// CollisionWorkspace (the moving FCL objects and all scratch), so queries take no lock. FCL
+// (0.7, libccd solver) stays behind the implementation: this header does not include it.
+//
+// Narrow phase: FCL. A sphere link is an fcl::Sphered; a capsule link goes to FCL as its core
+// segment (an fcl::Capsuled of radius 0, centred on its origin along local z, placed from the
+// link's two end points) and its radius is subtracted afterwards, which is exact for signed
+// distances. GJK/EPA then work on polytopes and converge exactly, where GJK against a round
+// capsule stops up to 1e-4 m short (measured). Penetration depths come from FCL's analytic
+// sphere intersections, its capsule-capsule distance, or libccd's EPA (signed distance on):
+// the GST_INDEP solver aborts on penetrating shapes, so it is never used.
+//
+// Culling: before any FCL call, every link-obstacle pair gets a cheap lower bound on its signed
+// distance (the link segment's box in the obstacle's frame, bounding spheres, and exact
+// segment-point and segment-segment distances for sphere and capsule obstacles), then, where it
+// is close, the exact segment-box distance. Pairs these prove irrelevant are skipped, which
+// never changes an answer (`QueryOptions::cull = false` checks that). With
+// `QueryOptions::closed_form` the closed forms also settle collides() and linkClearances()
+// where they are exact, so FCL only sees what no closed form decides.
+#pragma once
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "imitate/collision/arm_geometry.hpp"
+#include "imitate/collision/obstacle.hpp"
+#include "imitate/core/arm_model.hpp"
+
+namespace imitate {
+
+struct Scene;
+class CollisionWorld;
+
+struct CollisionWorldOptions {
+  /// Tolerance of FCL's GJK (distance) and EPA (penetration depth) iterations [m].
+  double distance_tolerance = 1e-7;
+  /// A pair is culled only when its lower bound beats the test by this much [m]: more than
+  /// FCL's own error, so culling cannot change an answer.
+  double cull_margin = 1e-5;
+  bool isValid(std::string* error) const;
+};
+
+/// Switches of one query.
+struct QueryOptions {
+  bool cull = true;  ///< skip pairs that bounding volumes prove irrelevant (same answers)
+  /// With cull: let exact closed forms (sphere and capsule obstacles, spheres against boxes, a
+  /// segment outside a box) decide collides() and give linkClearances() values, so FCL only
+  /// sees what they cannot settle (depth inside a box, pairs within cull_margin of touching).
+  /// distance() always reports FCL's values.
+  bool closed_form = true;
+};
+
+/// One link's distance to its nearest obstacle.
+struct LinkDistance {
+  std::string_view name;  ///< the link's name (a view into the world, which must outlive it)
+  /// Signed distance to the nearest obstacle [m]; negative: penetration depth; +inf: none.
+  double distance = std::numeric_limits<double>::infinity();
+  int obstacle = -1;               ///< index into CollisionWorld::obstacles(), -1 if none
+  std::string_view obstacle_name;  ///< its name (a view into the world)
+  Eigen::Vector3d point_on_link = Eigen::Vector3d::Zero();      ///< nearest/deepest [m, world]
+  Eigen::Vector3d point_on_obstacle = Eigen::Vector3d::Zero();  ///< nearest/deepest [m, world]
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();  ///< capsule segment start [m, world]
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();  ///< capsule segment end (== a: sphere) [m, world]
+  double radius = 0.0;                          ///< capsule radius [m]
+};
+
+/// Result of CollisionWorld::distance.
+struct DistanceResult {
+  /// Smallest signed distance over the links [m]; +inf without obstacles.
+  double distance = std::numeric_limits<double>::infinity();
+  int link = -1;      ///< the nearest link (index into geometry().links), -1 if none
+  int obstacle = -1;  ///< the nearest obstacle (index into obstacles()), -1 if none
+  std::string_view link_name;
+  std::string_view obstacle_name;
+  std::vector<LinkDistance> links;  ///< one entry per link, in geometry().links order
+  int narrow_phase = 0;             ///< FCL distance calls the query made (measures culling)
+};
+
+/// Per-thread scratch of a CollisionWorld. Movable, not copyable.
+class CollisionWorkspace {
+ public:
+  explicit CollisionWorkspace(const CollisionWorld& world);
+  ~CollisionWorkspace();
+  CollisionWorkspace(CollisionWorkspace&&) noexcept;
+  CollisionWorkspace& operator=(CollisionWorkspace&&) noexcept;
+  CollisionWorkspace(const CollisionWorkspace&) = delete;
+  CollisionWorkspace& operator=(const CollisionWorkspace&) = delete;
+
+  /// Total FCL narrow-phase calls (distance and collide) made with this workspace.
+  long narrowPhaseCalls() const;
+  /// Link-obstacle pairs looked at so far (culled or not).
+  long pairTests() const;
+
+  struct Impl;
+
+ private:
+  friend class CollisionWorld;
+  std::unique_ptr<Impl> impl_;
+};
+
+class CollisionWorld {
+ public:
+  /// Throws std::invalid_argument for invalid geometry, obstacles or options.
+  CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<Obstacle> obstacles,
+                 const CollisionWorldOptions& options = {});
+  /// The scene's arm, geometry and allObstacles().
+  explicit CollisionWorld(const Scene& scene, const CollisionWorldOptions& options = {});
+
+  const ArmModel& arm() const;
+  const ArmGeometry& geometry() const;
+  const std::vector<Obstacle>& obstacles() const;
+  const CollisionWorldOptions& options() const;
+  int linkCount() const;
+  int obstacleCount() const;
+  /// links x n matrix: entry (i, j) bounds the distance of every point of link i's segment from
+  /// joint j's axis [m] (0 when joint j does not move link i). A joint-space straight move dq
+  /// (rad) therefore moves every point of link i's capsule by at most sum_j L(i, j) |dq_j|.
+  const Eigen::MatrixXd& leverArms() const;
+
+  CollisionWorkspace makeWorkspace() const { return CollisionWorkspace(*this); }
+
+  /// Whether posture q (dim n, rad) makes any link overlap any obstacle (touching counts).
+  /// Allocation-free.
+  bool collides(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                const QueryOptions& options = {}) const;
+
+  /// Signed distances of posture q (dim n, rad): per link and overall, with the nearest
+  /// obstacle. Allocation-free once `out.links` has linkCount() entries (it is resized).
+  void distance(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                DistanceResult& out, const QueryOptions& options = {}) const;
+  DistanceResult distance(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                          const QueryOptions& options = {}) const;
+
+  /// Per-link clearance of posture q (dim n, rad) into `out` (dim linkCount(), m), cheap where
+  /// it may be: out[i] is link i's exact signed distance when that is below `horizon`, and
+  /// otherwise a lower bound of it that is itself >= horizon. With `penetration_depth` false
+  /// an overlapping pair counts as -infinity instead of paying for its depth (EPA). Exact
+  /// values come from FCL, or, with QueryOptions::closed_form, from a closed form where one
+  /// exists (FCL then only sees a capsule's depth inside a box); with cull off every pair is
+  /// exact and from FCL. Allocation-free.
+  void linkClearances(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                      double horizon, bool penetration_depth, Eigen::Ref<Eigen::VectorXd> out,
+                      const QueryOptions& options = {}) const;
+  /// As linkClearances, for the links whose known lower bound `bounds[i]` (at q, m) is below
+  /// `horizon`; the others keep theirs (and when none is below, not even forward kinematics
+  /// runs). The contact model refreshes its clearance cache with it.
+  void refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                        double horizon, bool penetration_depth, Eigen::Ref<Eigen::VectorXd> bounds,
+                        const QueryOptions& options = {}) const;
+
+  struct Impl;
+
+ private:
+  friend class CollisionWorkspace;
+  std::shared_ptr<const Impl> impl_;
+};
+
+}  // namespace imitate

@@ -1,0 +1,105 @@
+// The ContactModel the rollout uses (core/contact_model.hpp), backed by a CollisionWorld.
+//
+// Every step's motion is checked along its sweep, not only at its end, so a fast step cannot
+// tunnel through a thin obstacle. Most steps cost no collision query at all: the workspace
+// caches per-link clearances, and a step whose every point provably moves less than the cached
+// clearance (lever-arm bound: a joint move dq moves link i by at most sum_j L(i, j) |dq_j|, see
+// CollisionWorld::leverArms) is free. Otherwise the clearance is refreshed at the step's end
+// (exact closed forms, FCL only where none exists); only near an obstacle are sub-postures of
+// the sweep checked, at most `sweep_resolution` of point motion apart, and a block is located
+// by bisection.
+//
+// Modes:
+//   block    the arm stops at its last free sub-posture (step returns that fraction, contact set
+//            when the step was cut); the paper's simulation, where the arm cannot pass through.
+//   penalty  the arm passes through (step returns 1); contact is set when any sweep sample
+//            penetrates and `penetration` is the depth at the step's end.
+//   ghost    the arm passes through and contact is never set; only the clearance is reported.
+//
+// StepContact::clearance is the signed distance at the posture the arm ends at when that is
+// below `exact_band`; above the band it is a lower bound that is itself above the band, so the
+// minimum over a rollout is exact whenever it is below the band. The default band 0 keeps the
+// cheap path cheap: clearances are exact in penetration and where a block stopped the arm, and
+// elsewhere non-negative lower bounds; raise it (e.g. to 0.01) where clearances near obstacles
+// matter, at the price of a refresh for every step inside the band. Penalty and ghost only: when
+// the sweep passed through an obstacle that the end posture has already left, the clearance is
+// instead the (non-positive) signed distance of the first sweep sample found inside, so a
+// pass-through always shows in the clearance.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "imitate/collision/collision_world.hpp"
+#include "imitate/core/contact_model.hpp"
+
+namespace imitate {
+
+enum class ContactMode { kBlock, kPenalty, kGhost };
+
+/// "block", "penalty" or "ghost".
+const char* contactModeName(ContactMode mode);
+/// Inverse of contactModeName; throws InputError listing the valid names for an unknown one.
+ContactMode parseContactMode(const std::string& name);
+
+struct ContactOptions {
+  ContactMode mode = ContactMode::kBlock;
+  /// Largest link-point displacement between two checked sub-postures of a sweep [m]. Only an
+  /// obstacle thinner than this minus twice the link's radius could be passed through unseen:
+  /// with the HOAP-3 radii (2 cm and more), none.
+  double sweep_resolution = 0.005;
+  bool cull = true;  ///< bounding-volume culling in every query (never changes an answer)
+  /// Let exact closed forms settle pairs before FCL is asked (QueryOptions::closed_form).
+  bool closed_form = true;
+  /// Block: the arm stops within this much largest point displacement of the first contact [m]
+  /// (the bisection's tolerance).
+  double contact_tolerance = 1e-4;
+  /// StepContact::clearance is exact below this [m] (see the header comment); a larger band
+  /// costs more clearance refreshes near obstacles.
+  double exact_band = 0.0;
+  /// A clearance refresh computes exact distances for pairs closer than this many times the
+  /// step's largest point displacement (or exact_band), so the cache also covers the next steps.
+  double refresh_steps = 3.0;
+  /// Safety margin of the clearance certificates [m], above FCL's distance error.
+  double certify_margin = 1e-5;
+  bool isValid(std::string* error) const;
+};
+
+/// What a workspace's steps did (for tests and benchmarks).
+struct ContactCounters {
+  long steps = 0;      ///< step() calls
+  long certified = 0;  ///< steps proved free by the cached clearance, with no query
+  long refreshes = 0;  ///< clearance refreshes (bounds, closed forms, FCL where needed)
+  long samples = 0;    ///< sub-postures checked with a collide query (sweep, probe, bisection)
+  long cuts = 0;       ///< steps a block cut short
+};
+
+class SceneContactModel : public ContactModel {
+ public:
+  /// Throws std::invalid_argument for a null world or invalid options.
+  explicit SceneContactModel(std::shared_ptr<const CollisionWorld> world,
+                             const ContactOptions& options = {});
+
+  std::unique_ptr<ContactWorkspace> makeWorkspace() const override;
+  /// See the header comment. `from` and `to` have dim n [rad]; `ws` must come from
+  /// makeWorkspace() of a model on the same world. Allocation-free in our code (FCL allocates
+  /// small solver objects inside each narrow-phase call).
+  double step(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& from,
+              const Eigen::Ref<const Eigen::VectorXd>& to, StepContact& info) const override;
+  /// Exact signed distance of posture q (dim n, rad) to the nearest obstacle [m].
+  double clearance(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q) const override;
+  bool blocks() const override { return options_.mode == ContactMode::kBlock; }
+
+  const CollisionWorld& world() const { return *world_; }
+  const ContactOptions& options() const { return options_; }
+  /// Counters of a workspace made by a SceneContactModel.
+  static const ContactCounters& counters(const ContactWorkspace& ws);
+  /// FCL calls made with a workspace made by a SceneContactModel.
+  static long narrowPhaseCalls(const ContactWorkspace& ws);
+
+ private:
+  std::shared_ptr<const CollisionWorld> world_;
+  ContactOptions options_;
+};
+
+}  // namespace imitate

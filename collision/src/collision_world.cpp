@@ -1,0 +1,542 @@
+#include "imitate/collision/collision_world.hpp"
+
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "geometry_bounds.hpp"
+#include "imitate/collision/scene.hpp"
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// How the signed distance of an overlapping pair is found.
+enum class DepthMethod {
+  kDirect,   // FCL's unsigned capsule-capsule distance is already signed (analytic)
+  kContact,  // a sphere is involved: FCL's analytic intersection reports the exact depth
+  kEpa,      // a capsule's core segment inside a box: libccd's EPA (enable_signed_distance)
+};
+}  // namespace
+
+bool CollisionWorldOptions::isValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(distance_tolerance > 0.0 && distance_tolerance < 1e-3))
+    return fail("CollisionWorldOptions.distance_tolerance must be in (0, 1e-3) m");
+  if (!(cull_margin >= 0.0 && std::isfinite(cull_margin)))
+    return fail("CollisionWorldOptions.cull_margin must be >= 0 m");
+  return true;
+}
+
+// ---- immutable world ---------------------------------------------------------------------
+
+struct CollisionWorld::Impl {
+  struct Link {
+    int from = 0, to = 0;
+    double radius = 0.0;
+    double inflate = 0.0;  // radius added to the FCL shape's distances (capsule links)
+    bool sphere = false;
+    std::string name;
+    std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  };
+  struct Obs {
+    ShapeType type = ShapeType::kBox;
+    Eigen::Matrix3d rot_t;      // world -> local rotation
+    Eigen::Vector3d center;     // [m, world]
+    Eigen::Vector3d half;       // box half extents
+    Eigen::Vector3d c1, c2;     // capsule segment ends (== center for a sphere) [m, world]
+    double radius = 0.0;        // sphere / capsule radius
+    double bound_radius = 0.0;  // bounding sphere about center
+    std::unique_ptr<fcl::CollisionObjectd> object;
+  };
+
+  ArmModel arm;
+  ArmGeometry geometry;
+  std::vector<Obstacle> obstacles;
+  CollisionWorldOptions options;
+  Eigen::MatrixXd lever;
+  std::vector<Link> links;
+  std::vector<Obs> obs;
+  std::vector<DepthMethod> depth;  // links x obstacles, row-major
+
+  Impl(ArmModel a, ArmGeometry g, std::vector<Obstacle> o, const CollisionWorldOptions& opt)
+      : arm(std::move(a)), geometry(std::move(g)), obstacles(std::move(o)), options(opt) {}
+
+  DepthMethod depthMethod(int i, int j) const {
+    return depth[static_cast<size_t>(i) * obs.size() + j];
+  }
+
+  // Cheap lower bound on the signed distance between link i (segment a-b, its radius) and
+  // obstacle j: exact for sphere and capsule obstacles and for a sphere link against a box. For
+  // a capsule against a box it is the larger of the gap between the segment's bounding box in
+  // the obstacle frame and the box (valid while positive) and the signed distance to the box's
+  // bounding sphere (valid always: a superset is at least as close and at least as deep).
+  double cheapBound(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
+    const Obs& o = obs[j];
+    const double r = links[i].radius;
+    switch (o.type) {
+      case ShapeType::kSphere:
+        return detail::segmentPointDistance(a, b, o.center) - r - o.radius;
+      case ShapeType::kCapsule:
+        return detail::segmentSegmentDistance(a, b, o.c1, o.c2) - r - o.radius;
+      case ShapeType::kBox: {
+        const Eigen::Vector3d la = o.rot_t * (a - o.center);
+        if (links[i].sphere) {
+          const double gap = detail::aabbBoxGap(la, la, o.half);
+          if (gap > 0.0) return gap - r;
+          return -r - (o.half - la.cwiseAbs()).minCoeff();  // centre inside: nearest face
+        }
+        const Eigen::Vector3d lb = o.rot_t * (b - o.center);
+        const double gap = detail::aabbBoxGap(la.cwiseMin(lb), la.cwiseMax(lb), o.half);
+        const double ball = detail::segmentPointDistance(a, b, o.center) - r - o.bound_radius;
+        return gap > 0.0 ? std::max(gap - r, ball) : ball;
+      }
+    }
+    return -kInf;
+  }
+
+  struct ClosedForm {
+    double value;  // a lower bound on the signed distance, exact when `exact`
+    bool exact;
+    bool overlap;  // the pair certainly overlaps
+  };
+  // The tightest closed form of pair (i, j): cheapBound, except for a capsule against a box,
+  // where the exact segment-box distance gives the exact signed distance while the segment
+  // stays outside the box (and certain overlap when it enters).
+  ClosedForm closedForm(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                        double cheap) const {
+    const Obs& o = obs[j];
+    if (o.type != ShapeType::kBox || links[i].sphere) return {cheap, true, cheap < 0.0};
+    const double seg =
+        detail::segmentBoxDistance(o.rot_t * (a - o.center), o.rot_t * (b - o.center), o.half);
+    if (seg > 0.0) {
+      const double v = seg - links[i].radius;
+      return {v, true, v < 0.0};
+    }
+    return {cheap, false, true};
+  }
+};
+
+namespace {
+
+std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Obstacle& o) {
+  switch (o.type) {
+    case ShapeType::kBox:
+      return std::make_shared<fcl::Boxd>(o.size.x(), o.size.y(), o.size.z());
+    case ShapeType::kSphere:
+      return std::make_shared<fcl::Sphered>(o.radius);
+    case ShapeType::kCapsule:
+      return std::make_shared<fcl::Capsuled>(o.radius, o.length);
+  }
+  return nullptr;
+}
+
+// Lever arm of joint j for point k of ArmData::points (see CollisionWorld::leverArms).
+double pointLever(const ArmModel& arm, int j, int k) {
+  const int n = arm.dof();
+  if (k <= j) return 0.0;  // joint origins up to j do not move with joint j
+  double sum = 0.0;
+  for (int m = j + 1; m <= std::min(k, n - 1); ++m) sum += arm.joints()[m].offset.norm();
+  if (k == n) sum += arm.handOffset().norm();
+  return sum;
+}
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<Obstacle> obstacles,
+                               const CollisionWorldOptions& options) {
+  std::string why;
+  checkArgument(options.isValid(&why), why);
+  checkArgument(geometry.isValid(arm, &why), why);
+  std::set<std::string> names;
+  for (const auto& o : obstacles) {
+    checkArgument(o.isValid(&why), why);
+    checkArgument(names.insert(o.name).second,
+                  "CollisionWorld: duplicate obstacle '" + o.name + "'");
+  }
+  auto impl =
+      std::make_shared<Impl>(std::move(arm), std::move(geometry), std::move(obstacles), options);
+  const ArmModel& a = impl->arm;
+  const int n = a.dof();
+
+  // Links: capsule lengths from forward kinematics (ArmGeometry::isValid proved them constant).
+  ArmData data(a);
+  a.forwardKinematics(Eigen::VectorXd::Zero(n), data);
+  for (const auto& l : impl->geometry.links) {
+    Impl::Link link;
+    link.name = l.name;
+    link.from = l.from_point;
+    link.to = l.to_point;
+    link.radius = l.radius;
+    const double len = (data.points.col(l.to_point) - data.points.col(l.from_point)).norm();
+    // Coinciding points (e.g. two joint origins at the shoulder) make a sphere, like from == to.
+    link.sphere = l.isSphere() || len < 1e-12;
+    // A capsule link goes to FCL as its core segment (a capsule of radius 0), whose distances
+    // GJK and EPA find exactly, polytope against polytope; the link's signed distance is the
+    // segment's minus the radius, exactly. (GJK on FCL's round capsule stops ~1e-4 m short.)
+    if (link.sphere) {
+      link.geometry = std::make_shared<fcl::Sphered>(l.radius);
+    } else {
+      link.geometry = std::make_shared<fcl::Capsuled>(0.0, len);
+      link.inflate = l.radius;
+    }
+    impl->links.push_back(std::move(link));
+  }
+  const int nl = static_cast<int>(impl->links.size());
+  impl->lever.setZero(nl, n);
+  for (int i = 0; i < nl; ++i)
+    for (int j = 0; j < n; ++j)
+      impl->lever(i, j) =
+          std::max(pointLever(a, j, impl->links[i].from), pointLever(a, j, impl->links[i].to));
+
+  for (const auto& o : impl->obstacles) {
+    Impl::Obs d;
+    d.type = o.type;
+    const Eigen::Isometry3d pose = o.pose();
+    d.rot_t = pose.linear().transpose();
+    d.center = o.center;
+    d.radius = o.radius;
+    d.bound_radius = o.boundingRadius();
+    d.c1 = d.c2 = o.center;
+    if (o.type == ShapeType::kBox) {
+      d.half = 0.5 * o.size;
+    } else if (o.type == ShapeType::kCapsule) {
+      const Eigen::Vector3d axis = pose.linear().col(2) * (0.5 * o.length);
+      d.c1 = o.center - axis;
+      d.c2 = o.center + axis;
+      d.half = Eigen::Vector3d(o.radius, o.radius, 0.5 * o.length + o.radius);
+    } else {
+      d.half = Eigen::Vector3d::Constant(o.radius);
+    }
+    d.object = std::make_unique<fcl::CollisionObjectd>(makeShape(o));
+    d.object->setTransform(pose.linear(), pose.translation());
+    d.object->computeAABB();
+    impl->obs.push_back(std::move(d));
+  }
+  for (int i = 0; i < nl; ++i) {
+    for (const auto& o : impl->obs) {
+      DepthMethod m = DepthMethod::kEpa;
+      if (impl->links[i].sphere || o.type == ShapeType::kSphere) {
+        m = DepthMethod::kContact;
+      } else if (o.type == ShapeType::kCapsule) {
+        m = DepthMethod::kDirect;
+      }
+      impl->depth.push_back(m);
+    }
+  }
+  impl_ = std::move(impl);
+}
+
+CollisionWorld::CollisionWorld(const Scene& scene, const CollisionWorldOptions& options)
+    : CollisionWorld(scene.arm, scene.geometry, scene.allObstacles(), options) {}
+
+const ArmModel& CollisionWorld::arm() const { return impl_->arm; }
+const ArmGeometry& CollisionWorld::geometry() const { return impl_->geometry; }
+const std::vector<Obstacle>& CollisionWorld::obstacles() const { return impl_->obstacles; }
+const CollisionWorldOptions& CollisionWorld::options() const { return impl_->options; }
+int CollisionWorld::linkCount() const { return static_cast<int>(impl_->links.size()); }
+int CollisionWorld::obstacleCount() const { return static_cast<int>(impl_->obs.size()); }
+const Eigen::MatrixXd& CollisionWorld::leverArms() const { return impl_->lever; }
+
+// ---- per-thread workspace ----------------------------------------------------------------
+
+struct CollisionWorkspace::Impl {
+  explicit Impl(std::shared_ptr<const CollisionWorld::Impl> w)
+      : world(std::move(w)),
+        arm(world->arm),
+        a(world->links.size()),
+        b(world->links.size()),
+        ready(world->links.size(), 0),
+        bounds(world->obs.size()) {
+    for (const auto& l : world->links)
+      links.push_back(std::make_unique<fcl::CollisionObjectd>(l.geometry));
+    dreq.enable_nearest_points = true;
+    dreq.enable_signed_distance = false;
+    dreq.gjk_solver_type = fcl::GST_LIBCCD;
+    dreq.distance_tolerance = world->options.distance_tolerance;
+    dreq_signed = dreq;
+    dreq_signed.enable_signed_distance = true;
+    creq.num_max_contacts = 1;
+    creq.enable_contact = false;
+    creq.gjk_solver_type = fcl::GST_LIBCCD;
+    creq_contact = creq;
+    creq_contact.enable_contact = true;
+    cres.clear();
+  }
+
+  // Forward kinematics and the link segments of posture q; FCL transforms are set lazily.
+  void prepare(const Eigen::Ref<const Eigen::VectorXd>& q) {
+    checkSize("CollisionWorld query q", world->arm.dof(), q.size());
+    world->arm.forwardKinematics(q, arm);
+    for (size_t i = 0; i < a.size(); ++i) {
+      a[i] = arm.points.col(world->links[i].from);
+      b[i] = arm.points.col(world->links[i].to);
+      ready[i] = 0;
+    }
+  }
+
+  // FCL shapes are centred on their origin; a capsule lies along its local z.
+  void placeLink(int i) {
+    if (ready[i]) return;
+    ready[i] = 1;
+    if (world->links[i].sphere) {
+      links[i]->setTransform(Eigen::Matrix3d::Identity(), a[i]);
+      return;
+    }
+    const Eigen::Vector3d dir = (b[i] - a[i]).normalized();
+    const Eigen::Matrix3d rot =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), dir).toRotationMatrix();
+    links[i]->setTransform(rot, 0.5 * (a[i] + b[i]));
+  }
+
+  // Signed distance of pair (i, j) by FCL; an overlapping pair costs an extra depth query
+  // unless `depth` is false, when it gives -inf.
+  double pairDistance(int i, int j, bool depth, Eigen::Vector3d* p_link, Eigen::Vector3d* p_obs) {
+    placeLink(i);
+    const fcl::CollisionObjectd* obstacle = world->obs[j].object.get();
+    ++narrow;
+    dres.clear();
+    fcl::distance(links[i].get(), obstacle, dreq, dres);
+    double d = dres.min_distance;
+    Eigen::Vector3d pa = dres.nearest_points[0], pb = dres.nearest_points[1];
+    const DepthMethod method = world->depthMethod(i, j);
+    if (d < 0.0 && method != DepthMethod::kDirect) {  // the FCL shapes overlap
+      if (!depth) return -kInf;
+      ++narrow;
+      if (method == DepthMethod::kContact) {
+        cres.clear();
+        fcl::collide(links[i].get(), obstacle, creq_contact, cres);
+        if (cres.numContacts() == 0) {  // the two FCL routines disagree at a touching pair
+          d = 0.0;
+          pa = pb = a[i];
+        } else {  // the normal points from the link into the obstacle
+          const fcl::Contactd& c = cres.getContact(0);
+          d = -c.penetration_depth;
+          pa = c.pos + 0.5 * c.penetration_depth * c.normal;
+          pb = c.pos - 0.5 * c.penetration_depth * c.normal;
+        }
+      } else {
+        dres.clear();
+        fcl::distance(links[i].get(), obstacle, dreq_signed, dres);
+        d = std::min(dres.min_distance, 0.0);
+        pa = dres.nearest_points[0];
+        pb = dres.nearest_points[1];
+      }
+    }
+    const double r = world->links[i].inflate;
+    if (r > 0.0) {
+      // From the core segment to the capsule: the signed distance drops by r, and the capsule's
+      // nearest (deepest) point lies r beyond the segment's, toward the obstacle when apart and
+      // away from its surface point when overlapping.
+      const Eigen::Vector3d dir = pb - pa;
+      const double len = dir.norm();
+      if (len > 0.0) pa += ((d >= 0.0 ? r : -r) / len) * dir;
+      d -= r;
+    }
+    if (p_link) *p_link = pa;
+    if (p_obs) *p_obs = pb;
+    return d;
+  }
+
+  bool pairCollides(int i, int j) {
+    placeLink(i);
+    ++narrow;
+    const fcl::CollisionObjectd* obstacle = world->obs[j].object.get();
+    if (world->links[i].sphere) {
+      cres.clear();
+      return fcl::collide(links[i].get(), obstacle, creq, cres) > 0;
+    }
+    // The capsule touches iff its core segment is within its radius (-1: they overlap).
+    dres.clear();
+    fcl::distance(links[i].get(), obstacle, dreq, dres);
+    return dres.min_distance <= world->links[i].inflate;
+  }
+
+  // Link i's smallest value over the obstacles: exact for pairs whose bound is below `horizon`
+  // (from FCL, or from an exact closed form when `closed_form`), the bound otherwise; pairs
+  // whose bound cannot beat the best so far are skipped. Ties go to the lower obstacle index,
+  // with or without culling.
+  double linkBest(int i, double horizon, bool depth, bool cull, bool closed_form, int* best_j,
+                  Eigen::Vector3d* p_link, Eigen::Vector3d* p_obs) {
+    const int m = static_cast<int>(world->obs.size());
+    double best = kInf;
+    int bj = -1;
+    Eigen::Vector3d pl, po;
+    auto take = [&](double d, int j, bool points) {
+      if (d < best || (d == best && j < bj)) {
+        best = d;
+        bj = j;
+        if (points && p_link) *p_link = pl;
+        if (points && p_obs) *p_obs = po;
+      }
+    };
+    auto exact = [&](int j) {
+      take(pairDistance(i, j, depth, p_link ? &pl : nullptr, p_obs ? &po : nullptr), j, true);
+    };
+    pairs += m;
+    if (!cull) {
+      for (int j = 0; j < m; ++j) exact(j);
+    } else if (m > 0) {
+      int first = 0;
+      for (int j = 0; j < m; ++j) {
+        bounds[j] = world->cheapBound(i, j, a[i], b[i]);
+        if (bounds[j] < bounds[first]) first = j;
+      }
+      const double margin = world->options.cull_margin;
+      auto consider = [&](int j) {
+        if (bounds[j] > best + margin) return;                       // cannot beat or tie the best
+        if (bounds[j] >= horizon) return take(bounds[j], j, false);  // far: the bound will do
+        const CollisionWorld::Impl::ClosedForm cf = world->closedForm(i, j, a[i], b[i], bounds[j]);
+        if (cf.value > best + margin) return;
+        if (cf.value >= horizon) return take(cf.value, j, false);
+        if (closed_form && cf.exact) return take(cf.value, j, false);
+        if (closed_form && cf.overlap && !depth) return take(-kInf, j, false);
+        exact(j);
+      };
+      consider(first);
+      for (int j = 0; j < m; ++j)
+        if (j != first) consider(j);
+    }
+    if (best_j) *best_j = bj;
+    return best;
+  }
+
+  std::shared_ptr<const CollisionWorld::Impl> world;
+  ArmData arm;
+  std::vector<Eigen::Vector3d> a, b;  // link segment ends [m, world]
+  std::vector<char> ready;            // FCL transform of link i is current
+  std::vector<std::unique_ptr<fcl::CollisionObjectd>> links;
+  Eigen::VectorXd bounds;  // one link's bound per obstacle
+  fcl::DistanceRequestd dreq, dreq_signed;
+  fcl::DistanceResultd dres;
+  fcl::CollisionRequestd creq, creq_contact;
+  fcl::CollisionResultd cres;
+  long narrow = 0;
+  long pairs = 0;
+};
+
+CollisionWorkspace::CollisionWorkspace(const CollisionWorld& world)
+    : impl_(std::make_unique<Impl>(world.impl_)) {}
+CollisionWorkspace::~CollisionWorkspace() = default;
+CollisionWorkspace::CollisionWorkspace(CollisionWorkspace&&) noexcept = default;
+CollisionWorkspace& CollisionWorkspace::operator=(CollisionWorkspace&&) noexcept = default;
+long CollisionWorkspace::narrowPhaseCalls() const { return impl_->narrow; }
+long CollisionWorkspace::pairTests() const { return impl_->pairs; }
+
+// ---- queries -----------------------------------------------------------------------------
+
+namespace {
+void checkWorkspace(const CollisionWorld::Impl* world, const CollisionWorkspace::Impl& ws) {
+  // (Tested before building the message: checkArgument's std::string would allocate per query.)
+  if (ws.world.get() != world)
+    throw std::invalid_argument("CollisionWorld: the workspace belongs to another world");
+}
+}  // namespace
+
+bool CollisionWorld::collides(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                              const QueryOptions& options) const {
+  CollisionWorkspace::Impl& w = *ws.impl_;
+  checkWorkspace(impl_.get(), w);
+  w.prepare(q);
+  const int nl = linkCount(), m = obstacleCount();
+  const double margin = impl_->options.cull_margin;
+  for (int i = 0; i < nl; ++i) {
+    for (int j = 0; j < m; ++j) {
+      ++w.pairs;
+      if (options.cull) {
+        const double cheap = impl_->cheapBound(i, j, w.a[i], w.b[i]);
+        if (cheap > margin) continue;
+        const Impl::ClosedForm cf = impl_->closedForm(i, j, w.a[i], w.b[i], cheap);
+        if (cf.value > margin) continue;
+        // Decided in closed form unless within the margin of touching.
+        if (options.closed_form && ((cf.exact && cf.value < -margin) || (!cf.exact && cf.overlap)))
+          return true;
+      }
+      if (w.pairCollides(i, j)) return true;
+    }
+  }
+  return false;
+}
+
+void CollisionWorld::distance(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                              DistanceResult& out, const QueryOptions& options) const {
+  CollisionWorkspace::Impl& w = *ws.impl_;
+  checkWorkspace(impl_.get(), w);
+  w.prepare(q);
+  const int nl = linkCount();
+  const long narrow0 = w.narrow;
+  out.links.resize(nl);
+  out.distance = kInf;
+  out.link = out.obstacle = -1;
+  out.link_name = out.obstacle_name = std::string_view();
+  for (int i = 0; i < nl; ++i) {
+    LinkDistance& ld = out.links[i];
+    const Impl::Link& link = impl_->links[i];
+    ld.name = link.name;
+    ld.a = w.a[i];
+    ld.b = w.b[i];
+    ld.radius = link.radius;
+    ld.point_on_link = ld.point_on_obstacle = w.a[i];
+    ld.distance = w.linkBest(i, kInf, true, options.cull, false, &ld.obstacle, &ld.point_on_link,
+                             &ld.point_on_obstacle);
+    ld.obstacle_name = ld.obstacle >= 0 ? std::string_view(impl_->obstacles[ld.obstacle].name)
+                                        : std::string_view();
+    if (ld.distance < out.distance) {
+      out.distance = ld.distance;
+      out.link = i;
+      out.obstacle = ld.obstacle;
+      out.link_name = ld.name;
+      out.obstacle_name = ld.obstacle_name;
+    }
+  }
+  out.narrow_phase = static_cast<int>(w.narrow - narrow0);
+}
+
+DistanceResult CollisionWorld::distance(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                        CollisionWorkspace& ws, const QueryOptions& options) const {
+  DistanceResult out;
+  distance(q, ws, out, options);
+  return out;
+}
+
+void CollisionWorld::linkClearances(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    CollisionWorkspace& ws, double horizon, bool penetration_depth,
+                                    Eigen::Ref<Eigen::VectorXd> out,
+                                    const QueryOptions& options) const {
+  checkSize("CollisionWorld::linkClearances out", linkCount(), out.size());
+  out.setConstant(-kInf);
+  refineClearances(q, ws, horizon, penetration_depth, out, options);
+}
+
+void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                      CollisionWorkspace& ws, double horizon,
+                                      bool penetration_depth, Eigen::Ref<Eigen::VectorXd> bounds,
+                                      const QueryOptions& options) const {
+  CollisionWorkspace::Impl& w = *ws.impl_;
+  checkWorkspace(impl_.get(), w);
+  checkSize("CollisionWorld::refineClearances bounds", linkCount(), bounds.size());
+  bool any = false;
+  for (int i = 0; i < linkCount(); ++i) any = any || !(bounds[i] >= horizon);
+  if (!any) return;  // not even forward kinematics
+  w.prepare(q);
+  for (int i = 0; i < linkCount(); ++i) {
+    if (bounds[i] >= horizon) continue;
+    bounds[i] = w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form,
+                           nullptr, nullptr, nullptr);
+  }
+}
+
+}  // namespace imitate

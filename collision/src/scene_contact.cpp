@@ -1,0 +1,389 @@
+#include "imitate/collision/scene_contact.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imitate/core/error.hpp"
+
+namespace imitate {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+const char* contactModeName(ContactMode mode) {
+  switch (mode) {
+    case ContactMode::kBlock:
+      return "block";
+    case ContactMode::kPenalty:
+      return "penalty";
+    case ContactMode::kGhost:
+      return "ghost";
+  }
+  return "unknown";
+}
+
+ContactMode parseContactMode(const std::string& name) {
+  if (name == "block") return ContactMode::kBlock;
+  if (name == "penalty") return ContactMode::kPenalty;
+  if (name == "ghost") return ContactMode::kGhost;
+  throw InputError("unknown contact mode '" + name + "' (valid: block, penalty, ghost)");
+}
+
+bool ContactOptions::isValid(std::string* error) const {
+  auto fail = [&](const char* m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(sweep_resolution > 0.0 && std::isfinite(sweep_resolution)))
+    return fail("ContactOptions.sweep_resolution must be > 0 m");
+  if (!(contact_tolerance > 0.0 && contact_tolerance <= sweep_resolution))
+    return fail("ContactOptions.contact_tolerance must be in (0, sweep_resolution] m");
+  if (!(exact_band >= 0.0)) return fail("ContactOptions.exact_band must be >= 0 m");
+  if (!(refresh_steps >= 1.0 && std::isfinite(refresh_steps)))
+    return fail("ContactOptions.refresh_steps must be >= 1");
+  if (!(certify_margin >= 0.0 && std::isfinite(certify_margin)))
+    return fail("ContactOptions.certify_margin must be >= 0 m");
+  return true;
+}
+
+namespace {
+
+// The per-thread state: the collision workspace, the clearance cache and the scratch.
+class SceneContactWorkspace final : public ContactWorkspace {
+ public:
+  explicit SceneContactWorkspace(const CollisionWorld& w)
+      : world(&w),
+        cw(w),
+        n(w.arm().dof()),
+        nl(w.linkCount()),
+        disp(nl),
+        scratch(nl),
+        e_to(nl),
+        last_e(nl),
+        last_to(n),
+        q(n),
+        cache_q(n),
+        cache(nl),
+        rest_q(n),
+        end_q(n) {
+    cache_q.setZero();
+    cache.setConstant(-kInf);
+  }
+
+  const CollisionWorld* world;
+  CollisionWorkspace cw;
+  int n, nl;
+  Eigen::VectorXd disp;     // per link: largest point displacement over the whole step [m]
+  Eigen::VectorXd scratch;  // per link clearances of a sweep sample
+  // Per link: largest point displacement from the cache posture to this step's `to`, and to
+  // `last_to` (the last step's end) when `have_last`, so a continuing step reuses it.
+  Eigen::VectorXd e_to, last_e;
+  Eigen::VectorXd last_to;
+  bool have_last = false;
+  Eigen::VectorXd q;  // a sub-posture of the sweep
+  // Clearance cache: cache[i] is a lower bound on link i's clearance at cache_q.
+  bool cache_valid = false;
+  Eigen::VectorXd cache_q, cache;
+  // After a block cut the arm rests against an obstacle at rest_q (free, clearance rest_c).
+  bool resting = false;
+  Eigen::VectorXd rest_q;
+  double rest_c = 0.0;
+  // The last step ended at end_q, which is known to be free.
+  bool end_free = false;
+  Eigen::VectorXd end_q;
+  ContactCounters counters;
+};
+
+bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
+  for (int j = 0; j < a.size(); ++j)
+    if (a[j] != b[j]) return false;
+  return true;
+}
+
+// Largest point displacement of link i for the joint-space move between x and y [m].
+double linkMove(const Eigen::MatrixXd& lever, int i, const Eigen::Ref<const Eigen::VectorXd>& x,
+                const Eigen::Ref<const Eigen::VectorXd>& y) {
+  double sum = 0.0;
+  for (int j = 0; j < lever.cols(); ++j) sum += lever(i, j) * std::abs(x[j] - y[j]);
+  return sum;
+}
+
+}  // namespace
+
+SceneContactModel::SceneContactModel(std::shared_ptr<const CollisionWorld> world,
+                                     const ContactOptions& options)
+    : world_(std::move(world)), options_(options) {
+  checkArgument(world_ != nullptr, "SceneContactModel: null world");
+  std::string why;
+  checkArgument(options_.isValid(&why), why);
+}
+
+std::unique_ptr<ContactWorkspace> SceneContactModel::makeWorkspace() const {
+  return std::make_unique<SceneContactWorkspace>(*world_);
+}
+
+namespace {
+
+SceneContactWorkspace& cast(ContactWorkspace& base, const CollisionWorld* world) {
+  auto* ws = dynamic_cast<SceneContactWorkspace*>(&base);
+  // (Tested before building the message: checkArgument's std::string would allocate per step.)
+  if (ws == nullptr || ws->world != world)
+    throw std::invalid_argument(
+        "SceneContactModel: the workspace was not made by a model of this world");
+  return *ws;
+}
+
+// The step logic, with the model's world and options at hand.
+class Stepper {
+ public:
+  Stepper(const CollisionWorld& world, const ContactOptions& o, SceneContactWorkspace& ws)
+      : world_(world), o_(o), ws_(ws), lever_(world.leverArms()), query_{o.cull, o.closed_form} {}
+
+  // Refreshes the cache at q: exact per-link clearances below the horizon. The old cache,
+  // moved by the lever bound, is a valid lower bound at q: links it keeps above the horizon
+  // are not queried again. Returns the minimum.
+  double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth) {
+    ++ws_.counters.refreshes;
+    for (int i = 0; i < ws_.nl; ++i)
+      ws_.cache[i] = ws_.cache_valid ? ws_.cache[i] - linkMove(lever_, i, q, ws_.cache_q) : -kInf;
+    world_.refineClearances(q, ws_.cw, horizon, depth, ws_.cache, query_);
+    ws_.cache_q = q;
+    ws_.cache_valid = true;
+    ws_.last_to = q;  // the next step most likely starts here, at no distance from the cache
+    ws_.last_e.setZero();
+    ws_.have_last = true;
+    return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
+  }
+  // Links closer than this get exact values at a refresh. Above twice the certificate margin,
+  // so that whether a posture is free is always decided on exact values.
+  double horizon(double bmax) const {
+    return std::max({o_.exact_band, o_.refresh_steps * bmax, 2.0 * o_.certify_margin});
+  }
+
+  // Collision of the sub-posture from + s (to - from).
+  bool collidesAt(const Eigen::Ref<const Eigen::VectorXd>& from,
+                  const Eigen::Ref<const Eigen::VectorXd>& to, double s) {
+    ++ws_.counters.samples;
+    for (int j = 0; j < ws_.n; ++j) ws_.q[j] = from[j] + s * (to[j] - from[j]);
+    return world_.collides(ws_.q, ws_.cw, query_);
+  }
+
+  // Exact signed clearance of the sub-posture from + s (to - from), leaving the cache alone.
+  double clearanceAt(const Eigen::Ref<const Eigen::VectorXd>& from,
+                     const Eigen::Ref<const Eigen::VectorXd>& to, double s) {
+    for (int j = 0; j < ws_.n; ++j) ws_.q[j] = from[j] + s * (to[j] - from[j]);
+    world_.linkClearances(ws_.q, ws_.cw, 0.0, true, ws_.scratch, query_);
+    return ws_.scratch.size() ? ws_.scratch.minCoeff() : kInf;
+  }
+
+  // The part [0, s] of the step that the cache proves free (starting at `from`).
+  double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from) const {
+    if (!ws_.cache_valid) return 0.0;
+    double s = kInf;
+    for (int i = 0; i < ws_.nl; ++i) {
+      const double room = ws_.cache[i] - linkMove(lever_, i, from, ws_.cache_q) - o_.certify_margin;
+      if (ws_.disp[i] > 0.0) {
+        s = std::min(s, room / ws_.disp[i]);
+      } else if (room <= 0.0) {
+        s = 0.0;
+      }
+    }
+    return std::clamp(s, 0.0, 1.0);
+  }
+  // The part [s, 1] of the step that the cache, just refreshed at `to`, proves free.
+  double certifiedTail() const {
+    double s = 0.0;
+    for (int i = 0; i < ws_.nl; ++i) {
+      const double room = ws_.cache[i] - o_.certify_margin;
+      if (ws_.disp[i] > 0.0) {
+        s = std::max(s, 1.0 - room / ws_.disp[i]);
+      } else if (room <= 0.0) {
+        s = 1.0;
+      }
+    }
+    return std::clamp(s, 0.0, 1.0);
+  }
+
+  // First colliding sample after `lo` up to `tail` (from where the sweep is certified free), at
+  // most `sweep_resolution` of point motion apart; -1 when none collides. `lo` is advanced to
+  // the last free sample.
+  double sweep(const Eigen::Ref<const Eigen::VectorXd>& from,
+               const Eigen::Ref<const Eigen::VectorXd>& to, double bmax, double tail, double& lo) {
+    const double ds = o_.sweep_resolution / bmax;
+    while (lo + ds < tail) {
+      const double s = lo + ds;
+      if (collidesAt(from, to, s)) return s;
+      lo = s;
+    }
+    return -1.0;
+  }
+
+  void endFree(const Eigen::Ref<const Eigen::VectorXd>& q) {
+    ws_.end_free = true;
+    ws_.end_q = q;
+    ws_.resting = false;
+  }
+
+  const CollisionWorld& world_;
+  const ContactOptions& o_;
+  SceneContactWorkspace& ws_;
+  const Eigen::MatrixXd& lever_;
+  QueryOptions query_;
+};
+
+}  // namespace
+
+double SceneContactModel::step(ContactWorkspace& base,
+                               const Eigen::Ref<const Eigen::VectorXd>& from,
+                               const Eigen::Ref<const Eigen::VectorXd>& to,
+                               StepContact& info) const {
+  SceneContactWorkspace& ws = cast(base, world_.get());
+  checkSize("SceneContactModel::step from", ws.n, from.size());
+  checkSize("SceneContactModel::step to", ws.n, to.size());
+  Stepper st(*world_, options_, ws);
+  const Eigen::MatrixXd& lever = world_->leverArms();
+  const double margin = options_.certify_margin;
+  ++ws.counters.steps;
+  info = StepContact{};
+
+  // (1) The cached clearance proves the whole sweep free: the lever bound is convex along the
+  // segment, so its largest value relative to the cache posture is at `from` or `to`. This is
+  // the common case and costs a few dozen multiplications.
+  if (ws.cache_valid) {
+    const bool continuing = ws.have_last && same(from, ws.last_to);
+    double worst = kInf, at_to = kInf;
+    for (int i = 0; i < ws.nl; ++i) {
+      const double e_from = continuing ? ws.last_e[i] : linkMove(lever, i, from, ws.cache_q);
+      ws.e_to[i] = linkMove(lever, i, to, ws.cache_q);
+      worst = std::min(worst, ws.cache[i] - std::max(e_from, ws.e_to[i]));
+      at_to = std::min(at_to, ws.cache[i] - ws.e_to[i]);
+    }
+    if (worst > margin) {
+      ++ws.counters.certified;
+      st.endFree(to);
+      ws.last_to = to;
+      ws.last_e = ws.e_to;
+      ws.have_last = true;
+      if (at_to >= options_.exact_band) {
+        info.clearance = at_to;
+      } else {
+        double bmax = 0.0;
+        for (int i = 0; i < ws.nl; ++i) bmax = std::max(bmax, linkMove(lever, i, to, from));
+        info.clearance = st.refresh(to, st.horizon(bmax), true);
+      }
+      return 1.0;
+    }
+  }
+
+  double bmax = 0.0;
+  for (int i = 0; i < ws.nl; ++i) {
+    ws.disp[i] = linkMove(lever, i, to, from);
+    bmax = std::max(bmax, ws.disp[i]);
+  }
+
+  if (options_.mode != ContactMode::kBlock) {
+    // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an
+    // obstacle shows, as contact (penalty) and as the deepest sample's clearance (both).
+    double lo = st.certifiedHead(from);
+    info.clearance = st.refresh(to, st.horizon(bmax), true);
+    ws.end_free = false;
+    const bool penalty = options_.mode == ContactMode::kPenalty;
+    if (info.clearance < 0.0) {
+      info.contact = penalty;
+      info.penetration = penalty ? -info.clearance : 0.0;
+      return 1.0;
+    }
+    if (bmax > 0.0) {
+      const double hit = st.sweep(from, to, bmax, st.certifiedTail(), lo);
+      if (hit >= 0.0) {
+        info.contact = penalty;
+        info.clearance = std::min({info.clearance, 0.0, st.clearanceAt(from, to, hit)});
+      }
+    }
+    return 1.0;
+  }
+
+  // Block.
+  const bool at_rest = ws.resting && same(from, ws.rest_q);
+  if (bmax <= 0.0) {  // no motion
+    info.clearance = at_rest ? ws.rest_c : st.refresh(to, st.horizon(bmax), true);
+    info.contact = info.clearance < 0.0;
+    return 1.0;
+  }
+  double lo = 0.0;
+  if (at_rest) {
+    // Pushing on against the obstacle is the common case: one probe settles it.
+    const double probe = std::min(1.0, options_.contact_tolerance / bmax);
+    if (st.collidesAt(from, to, probe)) {
+      ++ws.counters.cuts;
+      info.contact = true;
+      info.clearance = ws.rest_c;
+      return 0.0;
+    }
+    lo = probe;
+  } else if (!(ws.end_free && same(from, ws.end_q)) && st.collidesAt(from, to, 0.0)) {
+    // Already inside (a start in collision): let the arm move, it can only get out.
+    info.contact = true;
+    info.clearance = st.refresh(to, st.horizon(bmax), true);
+    ws.end_free = ws.resting = false;
+    return 1.0;
+  }
+  lo = std::max(lo, st.certifiedHead(from));
+  const double c_to = st.refresh(to, st.horizon(bmax), false);
+  const bool to_free = c_to > margin;
+  const double tail = to_free ? st.certifiedTail() : 1.0;
+  double hi = -1.0;
+  if (!to_free || tail > lo) {
+    hi = st.sweep(from, to, bmax, tail, lo);
+    if (hi < 0.0 && !to_free) hi = 1.0;
+  }
+  if (hi < 0.0) {
+    info.clearance = c_to;
+    st.endFree(to);
+    return 1.0;
+  }
+  while ((hi - lo) * bmax > options_.contact_tolerance) {
+    const double mid = 0.5 * (lo + hi);
+    if (st.collidesAt(from, to, mid)) {
+      hi = mid;
+    } else {
+      lo = mid;
+    }
+  }
+  ++ws.counters.cuts;
+  info.contact = true;
+  for (int j = 0; j < ws.n; ++j) ws.rest_q[j] = from[j] + lo * (to[j] - from[j]);
+  info.clearance = st.refresh(ws.rest_q, st.horizon(bmax), true);
+  ws.rest_c = info.clearance;
+  st.endFree(ws.rest_q);
+  ws.resting = true;
+  return lo;
+}
+
+double SceneContactModel::clearance(ContactWorkspace& base,
+                                    const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  SceneContactWorkspace& ws = cast(base, world_.get());
+  checkSize("SceneContactModel::clearance q", ws.n, q.size());
+  Stepper st(*world_, options_, ws);
+  const double c = st.refresh(q, kInf, true);
+  ws.resting = false;
+  ws.end_free = c > 0.0;
+  ws.end_q = q;
+  return c;
+}
+
+const ContactCounters& SceneContactModel::counters(const ContactWorkspace& ws) {
+  const auto* w = dynamic_cast<const SceneContactWorkspace*>(&ws);
+  checkArgument(w != nullptr, "SceneContactModel::counters: not a SceneContactModel workspace");
+  return w->counters;
+}
+
+long SceneContactModel::narrowPhaseCalls(const ContactWorkspace& ws) {
+  const auto* w = dynamic_cast<const SceneContactWorkspace*>(&ws);
+  checkArgument(w != nullptr,
+                "SceneContactModel::narrowPhaseCalls: not a SceneContactModel workspace");
+  return w->cw.narrowPhaseCalls();
+}
+
+}  // namespace imitate
