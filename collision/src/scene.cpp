@@ -18,15 +18,17 @@ namespace imitate {
 namespace {
 // The obstacle: a thin plate standing between the start line (x = 0.13, y = -0.15) and the box
 // (0.20, -0.05), its thin side facing the start-to-box direction, which points at yaw
-// atan2(0.10, 0.07) = 0.9601 rad. PLACEHOLDER numbers, to be calibrated so that the DS alone
-// fails from the low starts and succeeds from the upper ones.
+// atan2(0.10, 0.07) = 0.9601 rad. Calibrated (with the default model) so that, as in the paper,
+// the DS alone fails from starts 1-16 and succeeds from 17-23: its top edge at z = -0.131 m
+// catches the hand path of start 16 and lets start 17's pass. Starts 1-15 also run into the box's
+// side wall: the DS from below the target's height does not come down onto the box from above.
 constexpr const char* kPlateName = "plate";
-constexpr double kPlateCenter[3] = {0.17, -0.10, -0.16};  // [m]
+constexpr double kPlateCenter[3] = {0.17, -0.10, -0.161};  // [m]
 constexpr double kPlateSize[3] = {0.01, 0.10, 0.06};      // thickness, width, height [m]
 constexpr double kPlateYaw = 0.96;                        // [rad], about world z
 
 // The box obstacle's top lies this far below the hand sphere at the target [m].
-constexpr double kBoxTopGap = 0.002;
+constexpr double kBoxTopGap = 0.006;
 // Thinnest box obstacle left after lowering its top [m]; a lower target is an input error.
 constexpr double kMinBoxHeight = 0.001;
 // Default target height above the box's top face when a scene file gives none [m].
