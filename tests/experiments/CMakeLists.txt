@@ -3,3 +3,8 @@ imitate_add_test(experiments_cli_test SOURCES cli_test.cpp LIBS nlohmann_json::n
 add_dependencies(experiments_cli_test imitate)
 imitate_add_test(experiments_problem_io_test SOURCES problem_io_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(experiments_problem_io_test imitate)
+imitate_add_test(experiments_report_test SOURCES report_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_experiment_spec_test SOURCES experiment_spec_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_runner_test SOURCES runner_test.cpp LIBS imitate::experiments nlohmann_json::nlohmann_json)
+add_dependencies(experiments_runner_test imitate)
+imitate_add_test(experiments_problem_setup_test SOURCES problem_setup_test.cpp LIBS imitate::experiments)

@@ -18,10 +18,12 @@
 namespace imitate {
 
 struct NacOptions {
-  double exploration = 1.0;    ///< policy std as a multiple of the GMR std (eq. 7)
+  /// Policy std as a multiple of the GMR std (eq. 7). Tuned on the default scene (starts 2, 9,
+  /// 16; seeds 1-4): 1 -> start 9 in ~1,700 trials, 2 -> ~270, 3 -> ~110 (with window 3).
+  double exploration = 3.0;
   double alpha_learn = 0.1;    ///< learning rate of eq. 21 (dimensionless, in (0, 1])
   double forget = 0.9;         ///< beta of eq. 22-23, in [0, 1]
-  int window = 5;              ///< h: trials over which w must be stable
+  int window = 3;              ///< h: trials over which w must be stable (5 -> ~2x slower)
   double angle_epsilon = 0.2;  ///< epsilon of the convergence test [rad]
   double discount = 1.0;       ///< the discount of eq. 15-16 (not the gamma(t) of eq. 11)
   double ridge = 1e-6;         ///< relative ridge of the critic's solve
