@@ -9,8 +9,21 @@ imitate_add_library(experiments
     src/problem_setup.cpp
     src/method_registry.cpp
     src/problem_description.cpp
+    src/experiment_spec.cpp
+    src/record.cpp
+    src/runner.cpp
+    src/runner_mpi.cpp
+    src/report.cpp
   PUBLIC_DEPS imitate::core imitate::collision imitate::adapt imitate::baselines
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+
+# The git revision the records name.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  OUTPUT_VARIABLE IMITATE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT IMITATE_GIT_REVISION)
+  set(IMITATE_GIT_REVISION unknown)
+endif()
+set_source_files_properties(src/runner.cpp PROPERTIES COMPILE_DEFINITIONS IMITATE_GIT_REVISION="${IMITATE_GIT_REVISION}")
 
 add_executable(imitate
   cli/main.cpp
@@ -18,8 +31,18 @@ add_executable(imitate
   cli/cmd_pipeline.cpp
   cli/cmd_rollout.cpp
   cli/cmd_adapt.cpp
-  cli/cmd_problem.cpp)
+  cli/cmd_problem.cpp
+  cli/cmd_experiment.cpp)
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_link_libraries(imitate_experiments PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(imitate_experiments PRIVATE IMITATE_WITH_MPI)
+endif()
 target_link_libraries(imitate PRIVATE imitate::experiments CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 imitate_warnings(imitate)
+if(MPI_CXX_FOUND)
+  target_link_libraries(imitate PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(imitate PRIVATE IMITATE_WITH_MPI)
+endif()
 install(TARGETS imitate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES specs/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate OPTIONAL)
+install(FILES specs/paper.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/specs)

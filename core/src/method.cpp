@@ -15,6 +15,7 @@ const char* toString(Status s) {
     case Status::kInvalidGoal: return "invalid_goal";
     case Status::kNoSolution: return "no_solution";
     case Status::kFailure: return "failure";
+    case Status::kCancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -55,8 +56,12 @@ bool TrialBook::timeUp() const {
   return budget_.max_wall_time_s > 0.0 && elapsed() >= budget_.max_wall_time_s;
 }
 
+bool TrialBook::cancelled() const {
+  return budget_.cancel != nullptr && budget_.cancel->load(std::memory_order_relaxed);
+}
+
 bool TrialBook::canRollout() const {
-  return s_.rollouts < budget_.rolloutCap() && !timeUp() &&
+  return s_.rollouts < budget_.rolloutCap() && !timeUp() && !cancelled() &&
          !(have_success_ && budget_.stop_at_success);
 }
 
@@ -91,6 +96,11 @@ void TrialBook::finish(Status fallback, const std::string& message) {
     s_.status = Status::kSuccess;
     s_.message = "success at trial " + std::to_string(s_.first_success_trial);
     if (!budget_.stop_at_success) s_.message += " (continued to the budget)";
+    return;
+  }
+  if (cancelled()) {
+    s_.status = Status::kCancelled;
+    s_.message = "cancelled";
     return;
   }
   if (fallback == Status::kBudgetExhausted && timeUp()) {

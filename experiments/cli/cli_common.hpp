@@ -57,5 +57,6 @@ nlohmann::json rolloutJson(const Rollout& r);
 void registerRolloutCommands(CLI::App& app);
 void registerAdaptCommand(CLI::App& app);
 void registerProblemCommands(CLI::App& app);
+void registerExperimentCommands(CLI::App& app);
 
 }  // namespace imitate::cli

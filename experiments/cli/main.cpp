@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   imitate::cli::registerRolloutCommands(app);
   imitate::cli::registerAdaptCommand(app);
   imitate::cli::registerProblemCommands(app);
+  imitate::cli::registerExperimentCommands(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -93,4 +93,42 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
   return out;
 }
 
+ProblemFactory::ProblemFactory(const ProblemSetup& setup, const std::optional<ReachingTask>& starts)
+    : setup_(setup) {
+  if (!setup.use_arm) throw InputError("the experiment harness needs an arm and a scene");
+  scene_ = sceneFor(setup);
+  model_ = modelFor(setup, scene_.get());
+  if (model_.outputDim() != scene_->arm.dof())
+    throw InputError("the model has " + std::to_string(model_.outputDim()) + " outputs but the arm " +
+                     std::to_string(scene_->arm.dof()) + " joints");
+  arm_ = std::make_shared<const ArmModel>(scene_->arm);
+  world_ = std::make_shared<const CollisionWorld>(*scene_);
+  if (setup.contact != "none") {
+    ContactOptions co;
+    co.mode = parseContactMode(setup.contact);
+    contact_ = std::make_shared<const SceneContactModel>(world_, co);
+  }
+  ReachingTask task = starts ? *starts : scene_->task;
+  if (starts) {
+    // Custom starts keep the scene's target and rest posture.
+    task.target = scene_->task.target;
+    task.rest = scene_->task.rest;
+    task.box_center = scene_->task.box_center;
+    task.box_size = scene_->task.box_size;
+  }
+  starts_ = task.startPostures(scene_->arm);
+  goal_ = setup.goal ? *setup.goal : scene_->task.goalPosture(scene_->arm);
+}
+
+std::shared_ptr<const Problem> ProblemFactory::make(int index1, const ProblemOptions& options) const {
+  if (index1 < 1 || index1 > startCount())
+    throw InputError("start " + std::to_string(index1) + " is out of range (1.." +
+                     std::to_string(startCount()) + ")");
+  try {
+    return std::make_shared<const Problem>(arm_, model_, options, starts_[index1 - 1], goal_, contact_);
+  } catch (const InputError& e) {
+    throw InputError("start " + std::to_string(index1) + ": " + e.what());
+  }
+}
+
 }  // namespace imitate

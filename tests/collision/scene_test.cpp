@@ -73,17 +73,17 @@ TEST(SceneTest, BoxObstacleTopClearsTheHandAtTheTarget) {
   const double top = box.center.z() + 0.5 * box.size.z();
   const double bottom = box.center.z() - 0.5 * box.size.z();
   const double hand = s.geometry.handRadius(s.arm);
-  EXPECT_NEAR(top, s.task.target.z() - hand - 0.002, 1e-12);
+  EXPECT_NEAR(top, s.task.target.z() - hand - 0.006, 1e-12);
   EXPECT_NEAR(bottom, s.task.box_center.z() - 0.5 * s.task.box_size.z(), 1e-12);
   EXPECT_EQ(box.center.head<2>(), s.task.box_center.head<2>());
   EXPECT_EQ(box.size.head<2>(), s.task.box_size.head<2>());
-  // The goal posture is free but close: the hand hovers 2 mm above the box obstacle.
+  // The goal posture is free but close: the hand hovers 6 mm above the box obstacle.
   const CollisionWorld world(s);
   CollisionWorkspace ws(world);
   const DistanceResult d = world.distance(s.task.goalPosture(s.arm), ws);
   EXPECT_GT(d.distance, 0.0);
   EXPECT_EQ(d.obstacle_name, "box");
-  EXPECT_NEAR(d.links[2].distance, 0.002, 1e-6);  // the hand sphere (IK tolerance 1e-6)
+  EXPECT_NEAR(d.links[2].distance, 0.006, 1e-6);  // the hand sphere (IK tolerance 1e-6)
 }
 
 TEST(SceneTest, BoxHighAboveTheTargetIsNotLowered) {

@@ -31,7 +31,8 @@ fs::path tempDir(const std::string& name) {
 // Runs `imitate <args>` with stdin from `input` (a file path, or empty).
 Result run(const std::string& args, const std::string& input = "") {
   static int counter = 0;
-  const fs::path dir = tempDir("run" + std::to_string(counter++));
+  const fs::path dir = tempDir(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                               "_run" + std::to_string(counter++));
   const std::string out = (dir / "out").string(), err = (dir / "err").string();
   std::string cmd = kBin + " " + args + " >" + out + " 2>" + err;
   if (!input.empty()) cmd += " <" + input;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <atomic>
 #include <map>
 #include <optional>
 #include <string>
@@ -23,6 +24,7 @@ enum class Status {
   kInvalidGoal,       ///< the goal is infeasible
   kNoSolution,        ///< the method found nothing usable (e.g. a planner found no path)
   kFailure,           ///< the method failed (a solver error, a numerical failure)
+  kCancelled,         ///< stopped from outside (Budget::cancel), e.g. on SIGINT
 };
 const char* toString(Status s);
 
@@ -33,6 +35,8 @@ struct Budget {
   long max_rollouts = 0;          ///< 0: the same as max_trials
   double max_wall_time_s = 0.0;   ///< 0: no wall-time cap [s]
   bool stop_at_success = true;    ///< stop at the first successful rollout, as in the paper
+  /// When set and true, the run stops before its next rollout with Status::kCancelled.
+  const std::atomic<bool>* cancel = nullptr;
   long rolloutCap() const { return max_rollouts > 0 ? max_rollouts : max_trials; }
   bool isValid(std::string* error) const;
 };
@@ -81,6 +85,7 @@ class TrialBook {
   /// stop_at_success).
   bool recordTrial(const Eigen::Ref<const Eigen::VectorXd>& params, const Rollout& r);
   bool timeUp() const;
+  bool cancelled() const;
   double elapsed() const;
   /// Sets status/message when the method ends on its own and fills the wall time.
   void finish(Status fallback, const std::string& message);

@@ -38,6 +38,37 @@ struct ResolvedProblem {
 /// Throws InputError naming the flag or file at fault.
 ResolvedProblem resolveProblem(const ProblemSetup& setup);
 
+class ContactModel;
+class CollisionWorld;
+
+/// Builds many Problems on one scene and model (the harness: starts x method variants) sharing
+/// the scene, the learned model, the collision world and the contact model.
+class ProblemFactory {
+ public:
+  /// Resolves the scene and learns (or loads) the model once; `starts` overrides the scene's.
+  explicit ProblemFactory(const ProblemSetup& setup,
+                          const std::optional<ReachingTask>& starts = std::nullopt);
+  const Scene& scene() const { return *scene_; }
+  std::shared_ptr<const Scene> scenePtr() const { return scene_; }
+  const VelocityModel& model() const { return model_; }
+  std::shared_ptr<const CollisionWorld> world() const { return world_; }
+  int startCount() const { return static_cast<int>(starts_.size()); }
+  const Eigen::VectorXd& startPosture(int index1) const { return starts_.at(index1 - 1); }
+  const Eigen::VectorXd& goal() const { return goal_; }
+  /// The Problem for 1-based start `index1` with `options` (e.g. adjusted for a method).
+  std::shared_ptr<const Problem> make(int index1, const ProblemOptions& options) const;
+
+ private:
+  ProblemSetup setup_;
+  std::shared_ptr<const Scene> scene_;
+  VelocityModel model_;
+  std::shared_ptr<const ArmModel> arm_;
+  std::shared_ptr<const CollisionWorld> world_;
+  std::shared_ptr<const ContactModel> contact_;
+  std::vector<Eigen::VectorXd> starts_;
+  Eigen::VectorXd goal_;
+};
+
 /// Self-contained description of a problem for outside optimisers (`imitate problem`): the
 /// parameter layout and initial means, suggested bounds, the exploration covariance, the
 /// reward and success settings, the embedded scene and model texts, and a content hash.

@@ -1,0 +1,110 @@
+// `imitate experiment` and `imitate report`.
+#include <csignal>
+#include <filesystem>
+#include <iostream>
+
+#include "cli_common.hpp"
+#include "imitate/core/error.hpp"
+#include "imitate/experiments/report.hpp"
+#include "imitate/experiments/runner.hpp"
+
+#ifdef IMITATE_WITH_MPI
+#include <mpi.h>
+#endif
+
+namespace imitate::cli {
+
+namespace {
+
+// Signal handlers can only reach global state: this flag is the one piece of it, and it only
+// asks the runner to stop.
+std::atomic<bool> g_stop{false};
+extern "C" void onSignal(int) { g_stop.store(true); }
+
+struct ExperimentArgs {
+  std::string config, out;
+  bool quick = false, resume = false, mpi = false, no_report = false;
+  int jobs = 0;
+};
+
+}  // namespace
+
+void registerExperimentCommands(CLI::App& app) {
+  {
+    auto a = std::make_shared<ExperimentArgs>();
+    auto* sub = app.add_subcommand(
+        "experiment",
+        "Run an experiment protocol (default: the paper's, 23 starts x 12 runs x every method, "
+        "cap 10,000 trials) in parallel, appending each finished cell to DIR/results.jsonl, then "
+        "write the report. Ctrl-C stops cleanly; --resume continues.");
+    sub->add_option("--config", a->config, "Experiment spec YAML (default: the built-in paper spec)");
+    sub->add_flag("--quick", a->quick, "The spec's quick variant (fewer starts, runs and trials)");
+    sub->add_option("--out", a->out, "Output directory")->required();
+    sub->add_option("--jobs,-j", a->jobs, "Worker threads (default: the number of cores)")
+        ->check(CLI::Range(0, 1024));
+    sub->add_flag("--resume", a->resume, "Skip the cells already in DIR/results.jsonl");
+    sub->add_flag("--mpi", a->mpi, "Run under mpirun: rank 0 hands out cells and writes");
+    sub->add_flag("--no-report", a->no_report, "Do not write the report at the end");
+    addCommand(app, sub, [a]() {
+      ExperimentSpec spec = a->config.empty() ? defaultExperimentSpec() : loadExperimentSpec(a->config);
+      if (a->quick) spec.makeQuick();
+      RunnerOptions o;
+      o.out_dir = a->out;
+      o.jobs = a->jobs;
+      o.resume = a->resume;
+      o.stop = &g_stop;
+      std::signal(SIGINT, onSignal);
+      std::signal(SIGTERM, onSignal);
+      RunOutcome r;
+      bool writer = true;
+      if (a->mpi) {
+#ifdef IMITATE_WITH_MPI
+        int provided = 0;
+        MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+        int rank = 0;
+        MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+        writer = rank == 0;
+        o.progress = writer;
+        try {
+          r = runExperimentMpi(spec, o);
+        } catch (...) {
+          MPI_Abort(MPI_COMM_WORLD, 1);
+          throw;
+        }
+        MPI_Finalize();
+#else
+        throw InputError("--mpi: this build has no MPI support");
+#endif
+      } else {
+        r = runExperiment(spec, o);
+      }
+      if (!writer) return;
+      std::cerr << "experiment: " << r.cells_run << " cells run, " << r.cells_skipped
+                << " already done, " << r.cells_total << " in all; " << r.wall_time_s << " s\n";
+      if (r.interrupted) {
+        std::cerr << "experiment: interrupted; continue with --resume --out " << a->out << "\n";
+        std::exit(130);
+      }
+      if (!a->no_report) {
+        const ReportOutcome rep = writeReport(a->out);
+        std::cout << rep.method_table << std::flush;
+        std::cerr << "report: " << rep.report_path << (rep.figures ? "" : " (figures skipped: no gnuplot)")
+                  << "\n";
+      }
+    });
+  }
+  {
+    auto dir = std::make_shared<std::string>();
+    auto* sub = app.add_subcommand(
+        "report", "Write summary.csv, summary.json, report.md and the figures for a results directory.");
+    sub->add_option("dir", *dir, "Results directory (with results.jsonl)")->required();
+    addCommand(app, sub, [dir]() {
+      const ReportOutcome rep = writeReport(*dir);
+      std::cout << rep.method_table << std::flush;
+      std::cerr << "report: " << rep.report_path << (rep.figures ? "" : " (figures skipped: no gnuplot)")
+                << "\n";
+    });
+  }
+}
+
+}  // namespace imitate::cli

@@ -1,0 +1,67 @@
+#include "imitate/experiments/record.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+namespace imitate {
+
+using nlohmann::json;
+
+namespace {
+json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+}  // namespace
+
+bool isTimingField(const std::string& key) { return key == "wall_time_s"; }
+
+std::string cellRecord(const CellInfo& info, const Summary& s, const Problem& problem) {
+  json j;
+  j["type"] = "cell";
+  j["key"] = info.key;
+  j["method"] = info.method;
+  j["options"] = info.options;
+  j["start"] = info.start;
+  j["run"] = info.run;
+  j["seed"] = info.seed;
+  j["status"] = toString(s.status);
+  j["success"] = s.success();
+  j["message"] = s.message;
+  j["trials"] = s.trials;
+  j["rollouts"] = s.rollouts;
+  j["first_success_trial"] = s.first_success_trial;
+  j["first_success_rollout"] = s.first_success_rollout;
+  j["wall_time_s"] = s.wall_time_s;
+  if (s.final_rollout) {
+    const Rollout& r = *s.final_rollout;
+    j["final_distance"] = r.final_distance;
+    j["min_clearance"] = finite(r.min_clearance);
+    j["collided"] = r.collided;
+    j["reward"] = r.reward.total;
+    j["reward_parts"] = {{"deviation", r.reward.deviation},
+                         {"final_distance", r.reward.final_distance},
+                         {"penetration", r.reward.penetration}};
+    if (info.keep_path && problem.arm()) {
+      const Eigen::Matrix3Xd hand = problem.handPath(r.traj);
+      const int n = static_cast<int>(hand.cols());
+      const int stride = std::max(1, (n + kMaxPathPoints - 1) / kMaxPathPoints);
+      json path = json::array();
+      for (int k = 0; k < n; k += stride) path.push_back({hand(0, k), hand(1, k), hand(2, k)});
+      if ((n - 1) % stride) path.push_back({hand(0, n - 1), hand(1, n - 1), hand(2, n - 1)});
+      j["hand_path"] = path;
+    }
+  } else {
+    j["final_distance"] = nullptr;
+    j["min_clearance"] = nullptr;
+    j["collided"] = nullptr;
+    j["reward"] = nullptr;
+  }
+  const int n = static_cast<int>(s.history.size());
+  const int stride = std::max(1, (n + kMaxHistoryPoints - 1) / kMaxHistoryPoints);
+  std::vector<double> hist;
+  for (int i = 0; i < n; i += stride) hist.push_back(s.history[i].reward);
+  j["reward_history"] = hist;
+  j["reward_history_stride"] = stride;
+  for (const auto& [k, v] : s.properties) j["properties"][k] = v;
+  return j.dump();
+}
+
+}  // namespace imitate
