@@ -31,6 +31,10 @@ methods:
   - ds-only
   - nac
   - nac-no-ds
+  - nlopt:LN_COBYLA
+  - nlopt:LN_SBPLX
+  - nlopt:GN_CRS2_LM
+  - ipopt
 quick: {starts: {indices: [1, 9, 16, 20]}, runs: 2, budget: {trials: 2000}}
 )";
 
