@@ -212,7 +212,7 @@ void BM_Rollout(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Rollout)
-    ->ArgsProduct({{0, 11, 22}, {0, 2, 32}})
+    ->ArgsProduct({{0, 11, 22}, {0, 1, 2, 8, 32}})
     ->ArgNames({"start", "obstacles"})
     ->Unit(benchmark::kMicrosecond);
 
@@ -254,6 +254,31 @@ void BM_RolloutAllStarts(benchmark::State& state) {
 }
 BENCHMARK(BM_RolloutAllStarts)->Arg(0)->Arg(2)->ArgName("obstacles")->Unit(benchmark::kMicrosecond);
 
+// Cost against the number of steps: the same movement (start 12, the paper scene or no contact)
+// sampled with dt = 0.04, 0.02, 0.01, 0.005 s (about 100, 200, 400, 800 steps).
+void BM_RolloutSteps(benchmark::State& state) {
+  const auto& f = rolloutFixture();
+  const int steps_wanted = static_cast<int>(state.range(0));
+  const int obstacles = static_cast<int>(state.range(1));
+  std::shared_ptr<const ContactModel> contact;
+  if (obstacles > 0) contact = std::make_shared<SceneContactModel>(worldWith(obstacles));
+  ProblemOptions o;
+  o.ds.dt = (f.model.duration + o.ds.settle_time) / steps_wanted;
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, o, f.task.startPostures(f.arm)[11],
+                  f.task.goalPosture(f.arm), contact);
+  auto ws = p.makeWorkspace();
+  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(p.initialParameters(), *ws).reward.total);
+  state.counters["steps"] = p.steps();
+  state.counters["obstacles"] = obstacles;
+  state.counters["rollouts/s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_RolloutSteps)
+    ->ArgsProduct({{100, 200, 400, 800}, {0, 2}})
+    ->ArgNames({"steps", "obstacles"})
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
+
 
 BENCHMARK_MAIN();
