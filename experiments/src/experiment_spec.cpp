@@ -178,10 +178,7 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
   if (root["demos"]) {
     const YAML::Node& d = root["demos"];
     checkKeys(c, d, "demos", {"count", "seed", "csv"});
-    if (d["csv"]) {
-      throw InputError(c.where(d["csv"], "demos.csv") +
-                       ": learn the model with `imitate learn` and give it as model.file");
-    }
+    if (d["csv"]) s.setup.demos_csv = resolvePath(base_dir, scalar<std::string>(c, d["csv"], "demos.csv"));
     if (d["count"]) s.setup.default_model.demos.count = static_cast<int>(integer(c, d["count"], "demos.count", 1, 100000));
     if (d["seed"]) s.setup.default_model.demo_seed = static_cast<std::uint64_t>(integer(c, d["seed"], "demos.seed", 0, (1L << 62)));
   }
@@ -288,7 +285,8 @@ std::string ExperimentSpec::toJson() const {
   j["name"] = name;
   j["scene"] = setup.scene_path.empty() ? "default" : setup.scene_path;
   j["model"] = setup.model_path.empty() ? "default" : setup.model_path;
-  j["demos"] = {{"count", setup.default_model.demos.count}, {"seed", setup.default_model.demo_seed}};
+  j["demos"] = {{"count", setup.default_model.demos.count}, {"seed", setup.default_model.demo_seed},
+                {"csv", setup.demos_csv}};
   j["fit"] = {{"components", setup.default_model.fit.components},
               {"samples", setup.default_model.align.samples},
               {"init", setup.default_model.fit.init == GmmInit::kKMeans ? "kmeans" : "slices"},

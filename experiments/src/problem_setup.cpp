@@ -14,6 +14,14 @@ std::shared_ptr<const Scene> sceneFor(const ProblemSetup& s) {
 VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
   if (!s.model_json.empty()) return velocityModelFromJson(s.model_json, "embedded model");
   if (!s.model_path.empty()) return loadVelocityModel(s.model_path);
+  if (!s.demos_csv.empty()) {
+    const DemoSet demos = readDemoCsv(s.demos_csv);
+    try {
+      return learnVelocityModel(demos, s.default_model.fit, s.default_model.align);
+    } catch (const InputError& e) {
+      throw InputError(s.demos_csv + ": " + e.what());
+    }
+  }
   if (!scene) throw InputError("the pure DS (no arm) needs --model");
   return learnDefaultModel(scene->arm, scene->task, s.default_model);
 }

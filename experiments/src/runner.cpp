@@ -202,8 +202,10 @@ void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
     const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(151, 0.0, m.duration);
     writeProfileCsv(Gmr(m.gmm).table(t), (d / "profile.csv").string());
   }
-  if (!fs::exists(d / "demos.csv") && ctx.spec.setup.model_path.empty() &&
-      ctx.spec.setup.model_json.empty()) {
+  if (!fs::exists(d / "demos.csv") && !ctx.spec.setup.demos_csv.empty()) {
+    fs::copy_file(ctx.spec.setup.demos_csv, d / "demos.csv");
+  } else if (!fs::exists(d / "demos.csv") && ctx.spec.setup.model_path.empty() &&
+             ctx.spec.setup.model_json.empty()) {
     const Scene& sc = ctx.factory->scene();
     const auto& dm = ctx.spec.setup.default_model;
     writeDemoCsv(synthesizeDemonstrations(sc.arm, sc.task, dm.demos, dm.demo_seed),

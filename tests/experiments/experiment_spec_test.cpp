@@ -5,6 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "imitate/core/error.hpp"
+#include "imitate/core/synthetic_demonstrator.hpp"
+
+#include <filesystem>
+#include <fstream>
 
 namespace imitate {
 namespace {
@@ -82,6 +86,25 @@ TEST(ExperimentSpec, ErrorsNameTheLineAndTheField) {
     const std::string e = errorOf(c.yaml);
     EXPECT_NE(e.find(c.expect), std::string::npos) << "yaml:\n" << c.yaml << "\nerror: " << e;
   }
+}
+
+TEST(ExperimentSpec, DemosFromACsvFileTrainTheModel) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(::testing::TempDir()) / "imitate_spec_demos";
+  fs::create_directories(dir);
+  const ArmModel arm = ArmModel::hoap3();
+  DemonstratorOptions o;
+  o.count = 8;
+  writeDemoCsv(synthesizeDemonstrations(arm, ReachingTask::paperDefault(), o, 5),
+               (dir / "demos.csv").string());
+  std::ofstream(dir / "spec.yaml") << "demos: {csv: demos.csv}\nmodel: {components: 4}\nmethods: [ds-only]\n";
+  const ExperimentSpec s = loadExperimentSpec((dir / "spec.yaml").string());
+  EXPECT_EQ(s.setup.demos_csv, (dir / "demos.csv").string());  // relative to the spec file
+  const ProblemFactory f(s.setup);
+  EXPECT_EQ(f.model().gmm.size(), 4);
+  EXPECT_EQ(f.model().outputDim(), 4);
+  std::ofstream(dir / "bad.yaml") << "demos: {csv: missing.csv}\nmethods: [ds-only]\n";
+  EXPECT_THROW(ProblemFactory(loadExperimentSpec((dir / "bad.yaml").string()).setup), InputError);
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 //
 //   name: paper                      # label in the records
 //   scene: default                   # or a scene YAML path (relative to the spec file)
-//   demos: {count: 26, seed: 1}      # synthetic demonstrator; or {csv: demos.csv}
+//   demos: {count: 26, seed: 1}      # synthetic demonstrator; or {csv: demos.csv} (the
+//                                    #   model is then learned from that file)
 //   model: {components: 6, samples: 100, init: slices}   # or {file: model.json}
 //   problem: {contact: block, dt: 0.02, settle: 1.0, alpha: 8, beta: 2, epsilon: 0.01,
 //             c1: 0.05, c2: 20, c3: 200}

@@ -20,6 +20,9 @@ struct ProblemSetup {
   std::string scene_yaml;   ///< scene text, used instead of scene_path when not empty
   std::string model_json;   ///< model text, used instead of model_path when not empty
   DefaultModelOptions default_model;    ///< how the default model is learned
+  /// Demonstrations CSV to learn the model from (with default_model.fit and .align) instead of
+  /// the synthetic demonstrator; ignored when a model file or text is given.
+  std::string demos_csv;
   int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
   std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
   std::optional<Eigen::VectorXd> goal;  ///< explicit goal posture [rad]; default: IK of target
