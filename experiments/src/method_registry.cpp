@@ -1,5 +1,6 @@
 #include "imitate/experiments/method_registry.hpp"
 
+#include "imitate/adapt/adapt_registry.hpp"
 #include "imitate/adapt/nac.hpp"
 #include "imitate/baselines/baseline_registry.hpp"
 #include "imitate/core/error.hpp"
@@ -8,6 +9,7 @@ namespace imitate {
 
 std::vector<std::string> methodNames() {
   std::vector<std::string> names{"ds-only", "nac", "nac-shared", "nac-no-ds"};
+  for (const auto& n : adaptPolicyMethodNames()) names.push_back(n);
   for (const auto& n : baselineMethodNames()) names.push_back(n);
   return names;
 }
@@ -42,6 +44,7 @@ std::unique_ptr<Method> makeMethod(const MethodSpec& spec, std::shared_ptr<const
     if (!o.isValid(&why)) throw InputError(why);
     return std::make_unique<NacMethod>(o, n);
   }
+  if (auto m = makeAdaptPolicyMethod(n, spec.options)) return m;
   if (auto m = makeBaselineMethod(n, spec.options, world)) return m;
   throw InputError("unknown method '" + n + "'; valid: " + joined(methodNames()));
 }

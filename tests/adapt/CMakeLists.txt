@@ -2,3 +2,9 @@
 imitate_add_test(adapt_enac_critic_test SOURCES enac_critic_test.cpp LIBS imitate::adapt)
 imitate_add_test(adapt_stepwise_policy_test SOURCES stepwise_policy_test.cpp LIBS imitate::adapt)
 imitate_add_test(adapt_nac_test SOURCES nac_test.cpp LIBS imitate::adapt imitate::experiments)
+imitate_add_test(adapt_parameter_exploration_test SOURCES parameter_exploration_test.cpp
+  LIBS imitate::adapt imitate::experiments)
+imitate_add_test(adapt_pibb_test SOURCES pibb_test.cpp LIBS imitate::adapt imitate::experiments)
+imitate_add_test(adapt_power_test SOURCES power_test.cpp LIBS imitate::adapt imitate::experiments)
+imitate_add_test(adapt_pagmo_methods_test SOURCES pagmo_methods_test.cpp
+  LIBS imitate::adapt imitate::experiments Threads::Threads)

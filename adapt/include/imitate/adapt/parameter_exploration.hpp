@@ -1,0 +1,65 @@
+// Exploration in parameter space, shared by the episodic policy-improvement methods (PI^BB,
+// PoWER, CMA-ES, xNES): the default covariance of the whole parameter vector (the K x n velocity
+// means, row-major) and a seeded Gaussian sampler.
+//
+// Default covariance: block-diagonal, Gaussian k's n x n block is the GMM's conditional velocity
+// covariance of component k (Problem::explorationCovariance(k), the demonstrations' variability)
+// times exploration^2 (dimensionless scale). Isotropic variant: sigma^2 I, sigma in rad/s.
+//
+// Also the small text helpers every option struct of these methods uses.
+#pragma once
+
+#include <Eigen/Core>
+#include <map>
+#include <string>
+
+#include "imitate/core/problem.hpp"
+#include "imitate/core/random.hpp"
+
+namespace imitate {
+
+struct ExplorationOptions {
+  double exploration = 1.0;  ///< scale of the GMM's conditional covariances (dimensionless, > 0)
+  bool isotropic = false;    ///< sigma^2 I instead of the GMM's covariances
+  double sigma = 0.1;        ///< isotropic std [rad/s], > 0
+
+  bool isValid(std::string* error) const;
+  /// Sets "exploration", "isotropic" or "sigma" from text; returns false for another key,
+  /// throws InputError for a bad value.
+  bool set(const std::string& key, const std::string& value);
+  /// Adds the three keys to `out`.
+  void addTo(std::map<std::string, std::string>& out) const;
+};
+
+/// The P x P exploration covariance (P = problem.parameterCount()) [(rad/s)^2].
+Eigen::MatrixXd parameterCovariance(const Problem& problem, const ExplorationOptions& options);
+
+/// Draws zero-mean Gaussian vectors with a given covariance: x = L z, L L' = covariance (Cholesky;
+/// for a covariance that is only positive semi-definite, an eigen factor with clamped eigenvalues).
+class GaussianSampler {
+ public:
+  /// Throws std::invalid_argument for a non-square, non-symmetric or non-finite matrix.
+  explicit GaussianSampler(const Eigen::MatrixXd& covariance);
+  int dim() const { return static_cast<int>(cov_.rows()); }
+  const Eigen::MatrixXd& covariance() const { return cov_; }
+  const Eigen::MatrixXd& factor() const { return factor_; }
+  /// out (dim) = L z with z ~ N(0, I) drawn from rng (dim normal draws, in order).
+  void sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  Eigen::MatrixXd cov_, factor_;
+};
+
+/// Text helpers of the option structs: they throw InputError naming the key.
+namespace option_text {
+double toDouble(const std::string& key, const std::string& value);
+bool toBool(const std::string& key, const std::string& value);
+int toInt(const std::string& key, const std::string& value, int min_value);
+std::string format(double d);
+std::string format(bool b);
+/// Throws InputError "unknown option 'key' for method; valid: ..." listing keys of `valid`.
+[[noreturn]] void unknownKey(const std::string& method, const std::string& key,
+                             const std::map<std::string, std::string>& valid);
+}  // namespace option_text
+
+}  // namespace imitate
