@@ -22,20 +22,26 @@ Scene sceneWith(int obstacles) {
   Scene s = Scene::paperDefault();
   if (obstacles == 1) s.box_is_obstacle = false;
   Rng rng(deriveSeed(99, static_cast<std::uint64_t>(obstacles)));
+  // Clutter never contains a start or the goal posture, so every rollout can begin.
+  std::vector<Eigen::VectorXd> keep = s.task.startPostures(s.arm);
+  keep.push_back(s.task.goalPosture(s.arm));
   for (int k = 2; k < obstacles; ++k) {
-    const Eigen::Vector3d c(rng.uniform(-0.2, 0.3), rng.uniform(-0.35, 0.2),
-                            rng.uniform(-0.3, 0.25));
-    const Eigen::Vector3d rpy(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
     const std::string name = "o" + std::to_string(k);
-    switch (k % 3) {
-      case 0:
-        s.obstacles.push_back(Obstacle::box(name, c, Eigen::Vector3d(0.01, 0.06, 0.04), rpy));
+    for (int attempt = 0; attempt < 1000; ++attempt) {
+      const Eigen::Vector3d c(rng.uniform(-0.2, 0.3), rng.uniform(-0.35, 0.2),
+                              rng.uniform(-0.3, 0.25));
+      const Eigen::Vector3d rpy(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+      Obstacle o = k % 3 == 0   ? Obstacle::box(name, c, Eigen::Vector3d(0.01, 0.06, 0.04), rpy)
+                   : k % 3 == 1 ? Obstacle::sphere(name, c, 0.02)
+                                : Obstacle::capsule(name, c, 0.01, 0.05, rpy);
+      const CollisionWorld one(s.arm, s.geometry, {o});
+      CollisionWorkspace ws(one);
+      bool free = true;
+      for (const auto& q : keep) free = free && one.distance(q, ws).distance > 0.005;
+      if (free) {
+        s.obstacles.push_back(o);
         break;
-      case 1:
-        s.obstacles.push_back(Obstacle::sphere(name, c, 0.02));
-        break;
-      default:
-        s.obstacles.push_back(Obstacle::capsule(name, c, 0.01, 0.05, rpy));
+      }
     }
   }
   return s;

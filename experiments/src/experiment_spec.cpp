@@ -35,6 +35,10 @@ methods:
   - nlopt:LN_SBPLX
   - nlopt:GN_CRS2_LM
   - ipopt
+  - pibb
+  - power
+  - cmaes
+  - xnes
 quick: {starts: {indices: [1, 9, 16, 20]}, runs: 2, budget: {trials: 2000}}
 )";
 
