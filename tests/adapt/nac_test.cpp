@@ -74,7 +74,7 @@ TEST(NacMethod, SameSeedSameTrialsBitForBit) {
 }
 
 TEST(NacMethod, BudgetIsExactAndContinueRunsToIt) {
-  const auto p = defaultProblem(9);
+  const auto p = defaultProblem(3);  // needs thousands of trials
   const NacMethod nac;
   Budget budget;
   budget.max_trials = 50;

@@ -18,10 +18,13 @@
 namespace imitate {
 
 struct NacOptions {
-  /// Policy std as a multiple of the GMR std (eq. 7). Tuned on the default scene (starts 2, 9,
-  /// 16; seeds 1-4): 1 -> start 9 in ~1,700 trials, 2 -> ~270, 3 -> ~110 (with window 3).
-  double exploration = 3.0;
-  double alpha_learn = 0.1;    ///< learning rate of eq. 21 (dimensionless, in (0, 1])
+  /// Policy std as a multiple of the GMR std (eq. 7). Tuned on the default scene (seeds 1-4,
+  /// 10,000-trial cap, window 3): with alpha_learn 0.1, scale 1 needs ~1,700 trials at start 9,
+  /// 2 ~270, 3 ~110, and none of them succeeds below start 8 (the arm meets the plate early and
+  /// the final distance barely changes); scale 5 with alpha_learn 1 succeeds from starts 1-7 too
+  /// (start 1: 4/4, median 1,502 trials; start 5: 2/4) at the price of a larger deviation.
+  double exploration = 5.0;
+  double alpha_learn = 1.0;    ///< learning rate of eq. 21 (dimensionless, in (0, 1])
   double forget = 0.9;         ///< beta of eq. 22-23, in [0, 1]
   int window = 3;              ///< h: trials over which w must be stable (5 -> ~2x slower)
   double angle_epsilon = 0.2;  ///< epsilon of the convergence test [rad]
