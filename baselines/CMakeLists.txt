@@ -4,6 +4,14 @@
 find_package(NLopt CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+# OMPL 1.5 has no imported target: wrap its variables (headers as SYSTEM) in an INTERFACE target.
+# Its config file links Boost serialization/filesystem/system (installed separately).
+find_package(ompl CONFIG REQUIRED)
+if(NOT TARGET imitate_ompl_deps)
+  add_library(imitate_ompl_deps INTERFACE)
+  target_include_directories(imitate_ompl_deps SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(imitate_ompl_deps INTERFACE ${OMPL_LIBRARIES})
+endif()
 
 imitate_add_library(baselines
   SOURCES
@@ -11,11 +19,21 @@ imitate_add_library(baselines
     src/ghost_programme.cpp
     src/ipopt_method.cpp
     src/baseline_registry.cpp
+    src/ompl_method.cpp
   PUBLIC_DEPS imitate::core imitate::collision
-  PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads)
+  PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads
+    $<BUILD_INTERFACE:imitate_ompl_deps>)
 
 # The measurement driver (not installed, not a test; build it by name). It builds problems with
 # imitate::experiments like the CLI does; the library itself never links experiments.
 add_executable(baseline_driver EXCLUDE_FROM_ALL tools/baseline_driver.cpp)
 target_link_libraries(baseline_driver PRIVATE imitate_baselines imitate_experiments)
 imitate_warnings(baseline_driver)
+
+# The OMPL measurement driver (not installed, not a test; build it by name). It compiles
+# experiments/src/hybrid_methods.cpp itself as long as imitate_experiments does not list it.
+add_executable(ompl_driver EXCLUDE_FROM_ALL tools/ompl_driver.cpp)
+target_sources(ompl_driver PRIVATE
+  "$<$<NOT:$<IN_LIST:src/hybrid_methods.cpp,$<TARGET_PROPERTY:imitate_experiments,SOURCES>>>:${PROJECT_SOURCE_DIR}/experiments/src/hybrid_methods.cpp>")
+target_link_libraries(ompl_driver PRIVATE imitate_baselines imitate_experiments)
+imitate_warnings(ompl_driver)

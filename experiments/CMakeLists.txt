@@ -8,6 +8,7 @@ imitate_add_library(experiments
   SOURCES
     src/problem_setup.cpp
     src/method_registry.cpp
+    src/hybrid_methods.cpp
     src/problem_description.cpp
     src/experiment_spec.cpp
     src/record.cpp

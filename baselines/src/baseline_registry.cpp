@@ -2,6 +2,7 @@
 
 #include "imitate/baselines/ipopt_method.hpp"
 #include "imitate/baselines/nlopt_method.hpp"
+#include "imitate/baselines/ompl_method.hpp"
 #include "imitate/collision/collision_world.hpp"
 #include "imitate/core/error.hpp"
 
@@ -11,6 +12,10 @@ std::vector<std::string> baselineMethodNames() {
   std::vector<std::string> names;
   for (const auto& a : nloptListedAlgorithms()) names.push_back("nlopt:" + a);
   names.push_back("ipopt");
+  for (const auto& p : omplListedPlanners()) {
+    names.push_back("ompl:" + p + ":projected");
+    names.push_back("ompl:" + p + ":direct");
+  }
   return names;
 }
 
@@ -34,6 +39,11 @@ std::unique_ptr<Method> makeBaselineMethod(const std::string& name,
     IpoptOptions o;
     for (const auto& [k, v] : options) o.set(k, v);
     return std::make_unique<IpoptMethod>(o, std::move(world));
+  }
+  OmplOptions ompl;
+  if (parseOmplMethodName(name, ompl)) {
+    for (const auto& [k, v] : options) ompl.set(k, v);
+    return std::make_unique<OmplMethod>(ompl, std::move(world));
   }
   return nullptr;
 }

@@ -19,6 +19,8 @@ methods:
   - nlopt:LN_SBPLX
   - nlopt:GN_CRS2_LM
   - ipopt
+  - ompl:RRTConnect:projected
+  - ompl+nac
   - pibb
   - power
   - cmaes

@@ -35,6 +35,8 @@ methods:
   - nlopt:LN_SBPLX
   - nlopt:GN_CRS2_LM
   - ipopt
+  - ompl:RRTConnect:projected
+  - ompl+nac
   - pibb
   - power
   - cmaes

@@ -4,6 +4,7 @@
 #include "imitate/adapt/nac.hpp"
 #include "imitate/baselines/baseline_registry.hpp"
 #include "imitate/core/error.hpp"
+#include "imitate/experiments/hybrid_methods.hpp"
 
 namespace imitate {
 
@@ -11,6 +12,7 @@ std::vector<std::string> methodNames() {
   std::vector<std::string> names{"ds-only", "nac", "nac-shared", "nac-no-ds"};
   for (const auto& n : adaptPolicyMethodNames()) names.push_back(n);
   for (const auto& n : baselineMethodNames()) names.push_back(n);
+  for (const auto& n : hybridMethodNames()) names.push_back(n);
   return names;
 }
 
@@ -45,6 +47,7 @@ std::unique_ptr<Method> makeMethod(const MethodSpec& spec, std::shared_ptr<const
     return std::make_unique<NacMethod>(o, n);
   }
   if (auto m = makeAdaptPolicyMethod(n, spec.options)) return m;
+  if (auto m = makeHybridMethod(n, spec.options, world)) return m;
   if (auto m = makeBaselineMethod(n, spec.options, world)) return m;
   throw InputError("unknown method '" + n + "'; valid: " + joined(methodNames()));
 }

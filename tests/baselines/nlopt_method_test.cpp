@@ -2,6 +2,7 @@
 // with a known optimum (quadratic_problem.hpp), exact budgets (finite-difference rollouts
 // included), seeds and determinism, and the default scene from a start where the DS alone fails.
 #include "imitate/baselines/nlopt_method.hpp"
+#include "imitate/baselines/ompl_method.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -137,7 +138,7 @@ TEST(BaselineRegistry, NamesOptionsAndChaining) {
   EXPECT_THAT(names, ::testing::Contains("nlopt:LN_COBYLA"));
   EXPECT_THAT(names, ::testing::Contains("nlopt:G_MLSL_LDS"));
   EXPECT_THAT(names, ::testing::Contains("ipopt"));
-  EXPECT_EQ(names.size(), nloptListedAlgorithms().size() + 1);
+  EXPECT_EQ(names.size(), nloptListedAlgorithms().size() + 1 + 2 * omplListedPlanners().size());
   EXPECT_EQ(makeBaselineMethod("nac", {}, nullptr), nullptr);
   EXPECT_EQ(makeBaselineMethod("ds-only", {}, nullptr), nullptr);
   const auto m = makeBaselineMethod("nlopt:GN_ISRES", {{"bound_radius", "0.5"}}, nullptr);
