@@ -123,18 +123,20 @@ TEST(ProblemIo, OrderEqualityUnderJobsAndErrorsDoNotStopTheStream) {
 }
 
 TEST(ProblemIo, AskTellOverAPipeGetsEachAnswerBeforeTheNextQuestion) {
-  // The answer to line 1 must arrive while stdin is still open: a FIFO that we keep open.
+  // The answer to line 1 must arrive while stdin is still open: the writer holds the FIFO open
+  // for 60 s after the first line, and we wait up to 30 s (slow under sanitizers) for the answer.
   Fixture f("asktell");
   const fs::path fifo = f.dir / "fifo";
   ASSERT_EQ(sh("mkfifo " + fifo.string()), 0);
-  const std::string out = (f.dir / "out").string();
-  // Writer keeps the FIFO open for 3 s after the first line; the answer must come before it ends.
-  const std::string cmd = "( echo '" + nlohmann::json(f.initial()).dump() + "'; sleep 3 ) > " +
-                          fifo.string() + " & " + kBin + " evaluate --start-index 5 -j 2 < " +
-                          fifo.string() + " > " + out + " & sleep 1.5; wc -l < " + out + " > " +
-                          (f.dir / "count").string() + "; wait";
-  ASSERT_EQ(sh(cmd), 0);
-  EXPECT_EQ(std::stoi(slurp(f.dir / "count")), 1);
+  const std::string out = (f.dir / "out").string(), count = (f.dir / "count").string();
+  const std::string cmd = "( echo '" + nlohmann::json(f.initial()).dump() + "'; exec sleep 60 ) > " +
+                          fifo.string() + " & W=$!; " + kBin + " evaluate --start-index 5 -j 2 < " +
+                          fifo.string() + " > " + out + " & E=$!; for i in $(seq 1 300); do [ -s " +
+                          out + " ] && break; sleep 0.1; done; kill -0 $W && wc -l < " + out + " > " +
+                          count + "; kill $W $E 2>/dev/null; wait";
+  sh(cmd);
+  ASSERT_TRUE(fs::exists(count)) << "the writer had closed stdin before the answer came";
+  EXPECT_EQ(std::stoi(slurp(count)), 1);
 }
 
 }  // namespace

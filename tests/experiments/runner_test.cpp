@@ -164,7 +164,9 @@ TEST(Runner, MpiEqualsTheSingleProcessRun) {
   const fs::path dir = tempDir("mpi"), ref = tempDir("mpi_ref");
   std::ofstream(dir / "spec.yaml") << kSpec;
   const std::string spec = (dir / "spec.yaml").string();
-  ASSERT_EQ(sh("mpirun --allow-run-as-root --oversubscribe -np 2 " + kBin + " experiment --mpi --config " +
+  // LeakSanitizer (in the asan preset) reports OpenMPI's own allocations from dlopen'ed
+  // components that no suppression can name; leaks are checked everywhere else.
+  ASSERT_EQ(sh("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -np 2 " + kBin + " experiment --mpi --config " +
                spec + " --out " + dir.string() + " --no-report >/dev/null 2>" + (dir / "err").string()),
             0) << std::ifstream(dir / "err").rdbuf();
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
