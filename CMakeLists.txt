@@ -26,7 +26,16 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(IMITATE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # Under ASan, Eigen switches to its handmade aligned allocator, unlike the (uninstrumented)
+  # pagmo and OMPL libraries whose inline Eigen members we construct and destroy: memory would
+  # be freed by the other allocator. ASan's malloc is 16-byte aligned on x86_64 (checked), which
+  # is all Eigen needs here, so keep the libraries' choice.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  # No alignment check: OMPL's informed samplers (in the uninstrumented libompl) bind a
+  # reference to an empty Eigen matrix's data through an Eigen template that resolves to an
+  # instrumented copy in our libraries; UBSan would abort inside OMPL's code.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=alignment -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -12,6 +12,9 @@ function(imitate_add_test name)
     IMITATE_SHARED_DIR="${IMITATE_SHARED_DIR}"
     IMITATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IMITATE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  if(IMITATE_SANITIZE)
+    target_compile_definitions(${name} PRIVATE IMITATE_SANITIZED=1)
+  endif()
   imitate_warnings(${name})
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()

@@ -67,6 +67,12 @@ TEST(OmplMethod, EveryListedPlannerFindsAPathThatRechecksCleanTenTimesFiner) {
   for (int start : {9, 12}) {
     const Case& c = blocked(start);
     for (const auto& planner : omplListedPlanners()) {
+#ifdef IMITATE_SANITIZED
+      // Under ASan, Debian's uninstrumented libompl crashes in its informed sampler
+      // (ProlateHyperspheroid, reached from RRTstar's solve): an Eigen template it calls resolves
+      // to our instrumented copy. The Release suite covers these planners.
+      if (planner == "RRTstar" || planner == "InformedRRTstar" || planner == "BITstar") continue;
+#endif
       OmplOptions o;
       o.planner = planner;
       o.planning_time = planner == "RRTConnect" || planner == "KPIECE1" ? 2.0 : 0.6;
