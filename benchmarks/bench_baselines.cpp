@@ -80,7 +80,7 @@ void BM_IpoptGhostEvaluation(benchmark::State& state) {
   GhostProgrammeOptions o;
   o.constraint_points = static_cast<int>(state.range(0));
   if (state.range(1)) o.clearance_horizon = std::numeric_limits<double>::infinity();
-  const GhostProgramme gp(*f.problem, f.world.get(), o);
+  const GhostProgramme gp(*f.problem, o);
   auto ws = gp.makeWorkspace();
   Eigen::VectorXd g(gp.constraints());
   double obj = 0.0;
@@ -98,7 +98,7 @@ BENCHMARK(BM_IpoptGhostEvaluation)->Args({20, 0})->Args({20, 1})->Args({201, 0})
 // The ghost rollout alone (no clearance source: no clearance queries), for comparison.
 void BM_IpoptGhostRolloutOnly(benchmark::State& state) {
   const auto& f = fixture();
-  const GhostProgramme gp(*f.free_problem, nullptr);
+  const GhostProgramme gp(*f.free_problem);
   auto ws = gp.makeWorkspace();
   Eigen::VectorXd g(gp.constraints());
   double obj = 0.0;
@@ -111,28 +111,12 @@ void BM_IpoptGhostRolloutOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_IpoptGhostRolloutOnly);
 
-// Clearances from the problem's contact model instead of a world (exact distance per posture).
-void BM_IpoptGhostEvaluationContactModel(benchmark::State& state) {
-  const auto& f = fixture();
-  const GhostProgramme gp(*f.problem, nullptr);
-  auto ws = gp.makeWorkspace();
-  Eigen::VectorXd g(gp.constraints());
-  double obj = 0.0;
-  for (auto _ : state) {
-    gp.evaluate(f.mu, ws, obj, g);
-    benchmark::DoNotOptimize(g.data());
-  }
-  state.counters["rollouts/s"] =
-      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
-}
-BENCHMARK(BM_IpoptGhostEvaluationContactModel);
-
 // Ipopt runs of 500 rollouts (one thread, then two for the finite differences).
 void BM_IpoptRun(benchmark::State& state) {
   const auto& f = fixture();
   IpoptOptions o;
   o.threads = static_cast<int>(state.range(0));
-  const IpoptMethod m(o, f.world);
+  const IpoptMethod m(o);
   Budget b;
   b.max_trials = 500;
   b.stop_at_success = false;

@@ -10,6 +10,7 @@ imitate_add_library(core
     src/gmm.cpp
     src/gmr.cpp
     src/velocity_model.cpp
+    src/contact_model.cpp
     src/modulated_ds.cpp
     src/trajectory_io.cpp
     src/default_model.cpp

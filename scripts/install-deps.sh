@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libopenmpi-dev openmpi-bin gnuplot-nox libpagmo-dev
+  clang-format
 )
 
 missing=()

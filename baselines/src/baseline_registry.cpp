@@ -3,7 +3,6 @@
 #include "imitate/baselines/ipopt_method.hpp"
 #include "imitate/baselines/nlopt_method.hpp"
 #include "imitate/baselines/ompl_method.hpp"
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/core/error.hpp"
 
 namespace imitate {
@@ -20,8 +19,7 @@ std::vector<std::string> baselineMethodNames() {
 }
 
 std::unique_ptr<Method> makeBaselineMethod(const std::string& name,
-                                           const std::map<std::string, std::string>& options,
-                                           std::shared_ptr<const CollisionWorld> world) {
+                                           const std::map<std::string, std::string>& options) {
   static const std::string kNlopt = "nlopt:";
   if (name.compare(0, kNlopt.size(), kNlopt) == 0) {
     NloptOptions o;
@@ -38,12 +36,12 @@ std::unique_ptr<Method> makeBaselineMethod(const std::string& name,
   if (name == "ipopt") {
     IpoptOptions o;
     for (const auto& [k, v] : options) o.set(k, v);
-    return std::make_unique<IpoptMethod>(o, std::move(world));
+    return std::make_unique<IpoptMethod>(o);
   }
   OmplOptions ompl;
   if (parseOmplMethodName(name, ompl)) {
     for (const auto& [k, v] : options) ompl.set(k, v);
-    return std::make_unique<OmplMethod>(ompl, std::move(world));
+    return std::make_unique<OmplMethod>(ompl);
   }
   return nullptr;
 }

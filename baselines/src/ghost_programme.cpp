@@ -31,18 +31,13 @@ ProblemOptions ghostOptions(ProblemOptions o) {
 }
 }  // namespace
 
-GhostProgramme::GhostProgramme(const Problem& problem, const CollisionWorld* world,
-                               const GhostProgrammeOptions& options)
+GhostProgramme::GhostProgramme(const Problem& problem, const GhostProgrammeOptions& options)
     : ghost_(problem.arm() ? std::make_shared<const ArmModel>(*problem.arm()) : nullptr,
              problem.model(), ghostOptions(problem.options()), problem.start(), problem.goal(),
              nullptr),
-      world_(world),
-      contact_(world ? nullptr : problem.contact()),
+      contact_(problem.contact()),
       options_(validated(options)) {
-  if (world_ && problem.arm())
-    checkSize("GhostProgramme: world arm dof vs problem", problem.arm()->dof(),
-              world_->arm().dof());
-  segments_ = (world_ || contact_) ? std::min(options_.constraint_points, ghost_.steps()) : 0;
+  segments_ = contact_ ? std::min(options_.constraint_points, ghost_.steps()) : 0;
   final_bound_ = (1.0 - options_.final_margin) * problem.options().success_epsilon;
 }
 
@@ -57,22 +52,17 @@ std::pair<int, int> GhostProgramme::segment(int i) const {
 GhostProgramme::Workspace GhostProgramme::makeWorkspace() const {
   Workspace w;
   w.problem = ghost_.makeWorkspace();
-  if (world_) {
-    w.world.emplace(*world_);
-    w.links.resize(world_->linkCount());
-  } else if (contact_) {
+  if (contact_) {
     w.contact = contact_->makeWorkspace();
+    w.links.resize(contact_->linkCount());
   }
   return w;
 }
 
 double GhostProgramme::clearance(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const {
-  if (world_) {
-    world_->linkClearances(q, *ws.world, options_.clearance_horizon, true, ws.links);
-    return ws.links.minCoeff();
-  }
-  if (contact_) return contact_->clearance(*ws.contact, q);
-  return std::numeric_limits<double>::infinity();
+  if (!contact_ || ws.links.size() == 0) return std::numeric_limits<double>::infinity();
+  contact_->linkClearances(*ws.contact, q, options_.clearance_horizon, true, ws.links);
+  return ws.links.minCoeff();
 }
 
 void GhostProgramme::evaluate(const Eigen::Ref<const Eigen::VectorXd>& mu, Workspace& ws, double& f,

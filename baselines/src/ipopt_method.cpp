@@ -187,8 +187,7 @@ GhostProgrammeOptions IpoptOptions::ghostOptions() const {
   return g;
 }
 
-IpoptMethod::IpoptMethod(IpoptOptions options, std::shared_ptr<const CollisionWorld> world)
-    : options_(std::move(options)), world_(std::move(world)) {
+IpoptMethod::IpoptMethod(IpoptOptions options) : options_(std::move(options)) {
   std::string why;
   if (!options_.isValid(&why)) throw InputError(why);
 }
@@ -516,7 +515,7 @@ Summary IpoptMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
     for (int i = 0; i < n; ++i) x0[i] += options_.init_perturbation * rng.normal();
   x0 = x0.cwiseMax(lo).cwiseMin(hi);
 
-  const GhostProgramme ghost(problem, world_.get(), options_.ghostOptions());
+  const GhostProgramme ghost(problem, options_.ghostOptions());
   GhostNlp* nlp = new GhostNlp(problem, ghost, options_, budget, book, s, x0, lo, hi);
   const Ipopt::SmartPtr<Ipopt::TNLP> tnlp = nlp;  // owns it; `nlp` stays valid while it lives
 

@@ -44,7 +44,6 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/core/error.hpp"
 #include "option_text.hpp"
 
@@ -101,8 +100,12 @@ std::string joinedNames(const std::vector<std::string>& v) {
   return s;
 }
 
-const char* scoringName(OmplScoring s) { return s == OmplScoring::kDirect ? "direct" : "projected"; }
-const char* objectiveName(OmplObjective o) { return o == OmplObjective::kLength ? "length" : "nominal"; }
+const char* scoringName(OmplScoring s) {
+  return s == OmplScoring::kDirect ? "direct" : "projected";
+}
+const char* objectiveName(OmplObjective o) {
+  return o == OmplObjective::kLength ? "length" : "nominal";
+}
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -120,7 +123,7 @@ const std::vector<std::string>& omplPlannerNames() {
 }
 
 const std::vector<std::string>& omplListedPlanners() {
-  static const std::vector<std::string> v = {"RRTConnect", "RRTstar", "InformedRRTstar", "PRMstar",
+  static const std::vector<std::string> v = {"RRTConnect",  "RRTstar", "InformedRRTstar", "PRMstar",
                                              "LazyPRMstar", "BITstar", "KPIECE1"};
   return v;
 }
@@ -155,12 +158,6 @@ bool parseOmplMethodName(const std::string& name, OmplOptions& options) {
   return true;
 }
 
-double omplDisplacementBound(const Eigen::MatrixXd& lever_arms,
-                             const Eigen::Ref<const Eigen::VectorXd>& dq) {
-  if (lever_arms.size() == 0) return 0.0;
-  return (lever_arms * dq.cwiseAbs()).maxCoeff();
-}
-
 // ---- options ---------------------------------------------------------------------------------
 
 bool OmplOptions::isValid(std::string* error) const {
@@ -169,12 +166,15 @@ bool OmplOptions::isValid(std::string* error) const {
     return false;
   };
   if (!isOmplPlanner(planner))
-    return fail("unknown OMPL planner '" + planner + "'; valid: " + joinedNames(omplPlannerNames()));
+    return fail("unknown OMPL planner '" + planner +
+                "'; valid: " + joinedNames(omplPlannerNames()));
   if (!(planning_time > 0.0 && std::isfinite(planning_time)))
     return fail("ompl: planning_time must be > 0 s");
   if (max_validity_checks < 0) return fail("ompl: max_validity_checks must be >= 0");
-  if (!(resolution > 0.0 && std::isfinite(resolution))) return fail("ompl: resolution must be > 0 m");
-  if (!(clearance >= 0.0 && std::isfinite(clearance))) return fail("ompl: clearance must be >= 0 m");
+  if (!(resolution > 0.0 && std::isfinite(resolution)))
+    return fail("ompl: resolution must be > 0 m");
+  if (!(clearance >= 0.0 && std::isfinite(clearance)))
+    return fail("ompl: clearance must be >= 0 m");
   if (!(simplify_time >= 0.0 && std::isfinite(simplify_time)))
     return fail("ompl: simplify_time must be >= 0 s");
   if (!(nominal_weight >= 0.0 && std::isfinite(nominal_weight)))
@@ -233,12 +233,12 @@ std::map<std::string, std::string> OmplOptions::toMap() const {
 
 namespace {
 
-// The collision world shared by the checker and the motion validator of one planning attempt.
+// The Problem's contact model, shared by the checker and the motion validator of one planning
+// attempt.
 class PlanContext {
  public:
-  PlanContext(const CollisionWorld& world, const Problem& problem, double extra, double resolution)
-      : world_(world),
-        lever_(world.leverArms()),
+  PlanContext(const ContactModel& contact, const Problem& problem, double extra, double resolution)
+      : contact_(contact),
         start_(problem.start()),
         goal_(problem.goal()),
         extra_(extra),
@@ -248,7 +248,11 @@ class PlanContext {
 
   int dim() const { return n_; }
   double resolution() const { return resolution_; }
-  const Eigen::MatrixXd& lever() const { return lever_; }
+  /// The lever-arm bound of the straight move a -> b [m].
+  double bound(const Eigen::Ref<const Eigen::VectorXd>& a,
+               const Eigen::Ref<const Eigen::VectorXd>& b) const {
+    return contact_.displacementBound(a, b);
+  }
   long checks() const { return checks_.load(std::memory_order_relaxed); }
 
   /// Collision-free, with `margin` of clearance unless q is the start or the goal itself.
@@ -256,20 +260,19 @@ class PlanContext {
     checks_.fetch_add(1, std::memory_order_relaxed);
     Lease lease(*this);
     const bool endpoint = (q - start_).squaredNorm() < 1e-20 || (q - goal_).squaredNorm() < 1e-20;
-    if (endpoint) return !world_.collides(q, *lease.ws);
+    if (endpoint) return !contact_.collides(*lease.ws, q);
     // The extra clearance ramps up with the largest arm-point displacement from the nearer
     // endpoint, so a start or goal close to an obstacle stays reachable.
-    const double from_end = std::min(omplDisplacementBound(lever_, q - start_),
-                                     omplDisplacementBound(lever_, q - goal_));
+    const double from_end = std::min(bound(start_, q), bound(goal_, q));
     const double margin = half_resolution_ + std::min(extra_, from_end);
-    lease.clearances->resize(world_.linkCount());
-    world_.linkClearances(q, *lease.ws, margin, false, *lease.clearances);
+    lease.clearances->resize(contact_.linkCount());
+    contact_.linkClearances(*lease.ws, q, margin, false, *lease.clearances);
     return lease.clearances->size() == 0 || lease.clearances->minCoeff() >= margin;
   }
 
  private:
   struct Slot {
-    std::unique_ptr<CollisionWorkspace> ws;
+    std::unique_ptr<ContactWorkspace> ws;
     std::unique_ptr<Eigen::VectorXd> clearances;
   };
   // Thread-safe scratch: a slot per concurrent caller, taken from and returned to a pool.
@@ -283,8 +286,8 @@ class PlanContext {
         }
       }
       if (!slot.ws) {
-        slot.ws = std::make_unique<CollisionWorkspace>(ctx.world_.makeWorkspace());
-        slot.clearances = std::make_unique<Eigen::VectorXd>(ctx.world_.linkCount());
+        slot.ws = ctx.contact_.makeWorkspace();
+        slot.clearances = std::make_unique<Eigen::VectorXd>(ctx.contact_.linkCount());
       }
       ws = slot.ws.get();
       clearances = slot.clearances.get();
@@ -297,12 +300,11 @@ class PlanContext {
     Lease& operator=(const Lease&) = delete;
     PlanContext& ctx;
     Slot slot;
-    CollisionWorkspace* ws = nullptr;
+    ContactWorkspace* ws = nullptr;
     Eigen::VectorXd* clearances = nullptr;
   };
 
-  const CollisionWorld& world_;
-  Eigen::MatrixXd lever_;
+  const ContactModel& contact_;
   Eigen::VectorXd start_, goal_;
   double extra_, half_resolution_, resolution_;
   int n_;
@@ -344,7 +346,7 @@ class LeverMotionValidator : public ob::MotionValidator {
     const int n = ctx_.dim();
     const Eigen::VectorXd a = values(s1, n), b = values(s2, n);
     const Eigen::VectorXd dq = b - a;
-    const double bound = omplDisplacementBound(ctx_.lever(), dq);
+    const double bound = ctx_.bound(a, b);
     const int steps = std::max(1, static_cast<int>(std::ceil(bound / ctx_.resolution())));
     Eigen::VectorXd q(n);
     for (int i = 1; i <= steps; ++i) {
@@ -352,8 +354,7 @@ class LeverMotionValidator : public ob::MotionValidator {
       q = a + f * dq;
       bool ok = true;
       for (int j = 0; j < n && ok; ++j) ok = std::isfinite(q[j]);
-      if (!ok || !ctx_.valid(q) ||
-          (i == steps && !si_->satisfiesBounds(s2))) {
+      if (!ok || !ctx_.valid(q) || (i == steps && !si_->satisfiesBounds(s2))) {
         const double lf = static_cast<double>(i - 1) / steps;
         if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, lf, last_valid.first);
         last_valid.second = lf;
@@ -411,8 +412,7 @@ double arcLength(const Eigen::MatrixXd& path) {
 
 // ---- the method ------------------------------------------------------------------------------
 
-OmplMethod::OmplMethod(OmplOptions options, std::shared_ptr<const CollisionWorld> world)
-    : options_(std::move(options)), world_(std::move(world)) {
+OmplMethod::OmplMethod(OmplOptions options) : options_(std::move(options)) {
   std::string why;
   if (!options_.isValid(&why)) throw InputError(why);
 }
@@ -423,28 +423,25 @@ std::string OmplMethod::name() const {
 
 OmplPlan OmplMethod::plan(const Problem& problem, unsigned seed, double time_cap,
                           const std::atomic<bool>* cancel) const {
-  if (!world_)
-    throw InputError("method '" + name() + "' needs a scene with a collision world (got none)");
+  requirements().check(problem, name());
+  const ContactModel& contact = *problem.contact();
   OmplPlan out;
   out.seed = seed == 0 ? 1u : seed;
   const int n = problem.dim();
-  if (world_->arm().dof() != n)
-    throw std::invalid_argument("OmplMethod: the world's arm has " +
-                                std::to_string(world_->arm().dof()) + " joints, the problem " +
-                                std::to_string(n));
-  const double cap = time_cap > 0.0 ? std::min(time_cap, options_.planning_time) : options_.planning_time;
+  const double cap =
+      time_cap > 0.0 ? std::min(time_cap, options_.planning_time) : options_.planning_time;
   const double t0 = now();
 
   // Start and goal first, without OMPL: a clear status, never a planner spinning on them.
   {
-    auto ws = world_->makeWorkspace();
+    auto ws = contact.makeWorkspace();
     out.validity_checks += 2;
-    if (world_->collides(problem.start(), ws)) {
+    if (contact.collides(*ws, problem.start())) {
       out.status = Status::kInvalidStart;
       out.message = "the start posture is in collision";
       return out;
     }
-    if (world_->collides(problem.goal(), ws)) {
+    if (contact.collides(*ws, problem.goal())) {
       out.status = Status::kInvalidGoal;
       out.message = "the goal posture is in collision";
       return out;
@@ -457,7 +454,7 @@ OmplPlan OmplMethod::plan(const Problem& problem, unsigned seed, double time_cap
       throw InputError("ompl: joint " + std::to_string(j) + " has no finite limits to plan in");
   }
 
-  PlanContext ctx(*world_, problem, options_.clearance, options_.resolution);
+  PlanContext ctx(contact, problem, options_.clearance, options_.resolution);
   // Everything that creates or uses OMPL's RNGs, and its global log level, under one lock.
   std::lock_guard<std::mutex> lock(omplMutex());
   ompl::msg::setLogLevel(options_.verbose ? ompl::msg::LOG_INFO : ompl::msg::LOG_NONE);
@@ -514,7 +511,8 @@ OmplPlan OmplMethod::plan(const Problem& problem, unsigned seed, double time_cap
     auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
     if (options_.simplify && options_.simplify_time > 0.0) {
       og::PathSimplifier simplifier(si, ob::GoalPtr(), objective);
-      simplifier.simplify(path, ob::PlannerTerminationCondition(stop(cap + options_.simplify_time)));
+      simplifier.simplify(path,
+                          ob::PlannerTerminationCondition(stop(cap + options_.simplify_time)));
     }
     out.path.resize(n, static_cast<Eigen::Index>(path.getStateCount()));
     for (std::size_t i = 0; i < path.getStateCount(); ++i)
@@ -526,8 +524,8 @@ OmplPlan OmplMethod::plan(const Problem& problem, unsigned seed, double time_cap
     out.path_length = arcLength(out.path);
   } else {
     out.status = Status::kNoSolution;
-    out.message = std::string("no exact path within the planning limits (OMPL: ") +
-                  status.asString() + ")";
+    out.message =
+        std::string("no exact path within the planning limits (OMPL: ") + status.asString() + ")";
   }
   planner->clear();
   out.validity_checks += ctx.checks();
@@ -559,8 +557,7 @@ Trajectory OmplMethod::timeParameterise(const Problem& problem, const Eigen::Mat
   traj.resize(n, N);
   const double dt = problem.ds().dt(), T = problem.ds().duration();
   std::vector<double> s(static_cast<std::size_t>(path.cols()), 0.0);
-  for (int i = 1; i < path.cols(); ++i)
-    s[i] = s[i - 1] + (path.col(i) - path.col(i - 1)).norm();
+  for (int i = 1; i < path.cols(); ++i) s[i] = s[i - 1] + (path.col(i) - path.col(i - 1)).norm();
   const double total = s.back();
   std::size_t seg = 1;
   for (int k = 0; k <= N; ++k) {
@@ -586,39 +583,8 @@ Trajectory OmplMethod::timeParameterise(const Problem& problem, const Eigen::Mat
   return traj;
 }
 
-Rollout OmplMethod::directRollout(const Problem& problem, const CollisionWorld& world,
-                                  const Trajectory& traj, double resolution) {
-  Rollout r;
-  r.traj = traj;
-  const int N = traj.steps();
-  auto ws = world.makeWorkspace();
-  const Eigen::MatrixXd& lever = world.leverArms();
-  DistanceResult d;
-  for (int k = 0; k <= N; ++k) {
-    world.distance(traj.q.col(k), ws, d);
-    r.min_clearance = std::min(r.min_clearance, d.distance);
-    bool hit = d.distance <= 0.0;
-    if (k > 0 && !hit) {
-      const Eigen::VectorXd dq = traj.q.col(k) - traj.q.col(k - 1);
-      const int sub = static_cast<int>(std::ceil(omplDisplacementBound(lever, dq) / resolution));
-      for (int i = 1; i < sub && !hit; ++i)
-        hit = world.collides(traj.q.col(k - 1) + (static_cast<double>(i) / sub) * dq, ws);
-    }
-    if (hit) {
-      r.collided = true;
-      ++r.contact_steps;
-    }
-  }
-  r.final_distance = (traj.q.col(N) - problem.goal()).norm();
-  r.reward = computeReward(problem.options().reward, traj.dq, problem.firstProfile(),
-                           r.final_distance, 0.0);
-  r.success = r.final_distance < problem.options().success_epsilon && !r.collided;
-  return r;
-}
-
 Summary OmplMethod::solve(const Problem& problem, const Budget& budget, Rng& rng) const {
-  if (!world_)
-    throw InputError("method '" + name() + "' needs a scene with a collision world (got none)");
+  requirements().check(problem, name());
   Summary s;
   s.method = name();
   TrialBook book(budget, s);
@@ -657,14 +623,14 @@ Summary OmplMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
     const Trajectory traj = timeParameterise(problem, p.path);
     bool stop = false;
     const Rollout* scored = nullptr;
-    Rollout direct;
     if (options_.scoring == OmplScoring::kDirect) {
-      direct = directRollout(problem, *world_, traj, 0.1 * options_.resolution);
-      stop = book.recordTrial(problem.initialParameters(), direct);
-      scored = &direct;
+      // The Problem scores the path itself: the same sweep, contact model, reward and success.
+      const Rollout& r = problem.evaluatePath(traj.q, *ws);
+      stop = book.recordTrial(problem.initialParameters(), r);
+      scored = &r;
     } else {
-      const Eigen::VectorXd means = projectVelocitiesToMeans(
-          problem, traj.dq.block(0, 1, problem.dim(), problem.steps()));
+      const Eigen::VectorXd means =
+          projectVelocitiesToMeans(problem, traj.dq.block(0, 1, problem.dim(), problem.steps()));
       const Rollout& r = problem.evaluate(means, *ws);
       stop = book.recordTrial(means, r);
       s.final_params = means;
@@ -676,8 +642,7 @@ Summary OmplMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
     }
     fallback = Status::kNoSolution;
     char b[200];
-    std::snprintf(b, sizeof b,
-                  "the planned path's %s rollout fails (final distance %.4g rad, %s)",
+    std::snprintf(b, sizeof b, "the planned path's %s rollout fails (final distance %.4g rad, %s)",
                   scoringName(options_.scoring), scored->final_distance,
                   scored->collided ? "collided" : "collision-free");
     message = b;

@@ -17,7 +17,6 @@
 #include <vector>
 
 #include "imitate/baselines/baseline_registry.hpp"
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/method_registry.hpp"
@@ -106,12 +105,11 @@ int main(int argc, char** argv) {
       ProblemSetup setup;
       setup.start_index = static_cast<int>(start);
       const ResolvedProblem rp = resolveProblem(setup);
-      const auto world = std::make_shared<const CollisionWorld>(*rp.scene);
       for (const auto& name : methods) {
         // Baselines first; any other name (e.g. "nac", for comparison) from the experiments
         // registry.
-        std::unique_ptr<Method> method = makeBaselineMethod(name, options, world);
-        if (!method) method = makeMethod(MethodSpec{name, options}, world);
+        std::unique_ptr<Method> method = makeBaselineMethod(name, options);
+        if (!method) method = makeMethod(MethodSpec{name, options});
         for (long seed : seeds) {
           Budget b;
           b.max_trials = budget;

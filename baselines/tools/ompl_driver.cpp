@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "imitate/baselines/baseline_registry.hpp"
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/hybrid_methods.hpp"
@@ -65,10 +64,14 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) throw InputError(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--methods") methods = split(next(), ',');
-    else if (a == "--starts") starts = numbers(next());
-    else if (a == "--seeds") seeds = numbers(next());
-    else if (a == "--budget") budget = std::stol(next());
+    if (a == "--methods")
+      methods = split(next(), ',');
+    else if (a == "--starts")
+      starts = numbers(next());
+    else if (a == "--seeds")
+      seeds = numbers(next());
+    else if (a == "--budget")
+      budget = std::stol(next());
     else if (a == "--set") {
       const std::string kv = next();
       const auto eq = kv.find('=');
@@ -79,19 +82,20 @@ int main(int argc, char** argv) {
     }
   }
   std::map<long, ResolvedProblem> problems;
-  std::shared_ptr<const CollisionWorld> world;
   for (long st : starts) {
     ProblemSetup setup;
     setup.start_index = static_cast<int>(st);
     problems[st] = resolveProblem(setup);
-    if (!world) world = std::make_shared<const CollisionWorld>(*problems[st].scene);
   }
   std::printf("# method\tstart\tseed\tstatus\ttrials\trollouts\tplanning_ms\treward\twall_ms\n");
-  struct Agg { int ok = 0, runs = 0; std::vector<double> plan_ms, rollouts, reward; };
+  struct Agg {
+    int ok = 0, runs = 0;
+    std::vector<double> plan_ms, rollouts, reward;
+  };
   std::map<std::pair<std::string, long>, Agg> agg;
   for (const auto& name : methods) {
-    std::unique_ptr<Method> m = makeHybridMethod(name, options, world);
-    if (!m) m = makeBaselineMethod(name, options, world);
+    std::unique_ptr<Method> m = makeHybridMethod(name, options);
+    if (!m) m = makeBaselineMethod(name, options);
     if (!m) throw InputError("unknown method " + name);
     for (long st : starts)
       for (long seed : seeds) {
@@ -103,7 +107,8 @@ int main(int argc, char** argv) {
         for (const char* k : {"planning_time_s", "ompl.planning_time_s"})
           if (s.properties.count(k)) plan = 1e3 * s.properties.at(k);
         std::printf("%s\t%ld\t%ld\t%s\t%ld\t%ld\t%.3f\t%.4f\t%.2f\n", name.c_str(), st, seed,
-                    toString(s.status), s.trials, s.rollouts, plan, s.best_reward, 1e3 * s.wall_time_s);
+                    toString(s.status), s.trials, s.rollouts, plan, s.best_reward,
+                    1e3 * s.wall_time_s);
         Agg& g = agg[{name, st}];
         ++g.runs;
         g.ok += s.success();

@@ -1,5 +1,7 @@
 #include "imitate/collision/collision_world.hpp"
 
+#include "lever_bound.hpp"
+
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
 #include <fcl/geometry/shape/sphere.h>
@@ -250,6 +252,13 @@ const CollisionWorldOptions& CollisionWorld::options() const { return impl_->opt
 int CollisionWorld::linkCount() const { return static_cast<int>(impl_->links.size()); }
 int CollisionWorld::obstacleCount() const { return static_cast<int>(impl_->obs.size()); }
 const Eigen::MatrixXd& CollisionWorld::leverArms() const { return impl_->lever; }
+
+double CollisionWorld::displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
+                                         const Eigen::Ref<const Eigen::VectorXd>& to) const {
+  checkSize("CollisionWorld::displacementBound from", impl_->lever.cols(), from.size());
+  checkSize("CollisionWorld::displacementBound to", impl_->lever.cols(), to.size());
+  return detail::displacementBound(impl_->lever, from, to);
+}
 
 // ---- per-thread workspace ----------------------------------------------------------------
 

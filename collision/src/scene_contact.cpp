@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imitate/core/error.hpp"
+#include "lever_bound.hpp"
 
 namespace imitate {
 
@@ -101,14 +102,6 @@ bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) 
   return true;
 }
 
-// Largest point displacement of link i for the joint-space move between x and y [m].
-double linkMove(const Eigen::MatrixXd& lever, int i, const Eigen::Ref<const Eigen::VectorXd>& x,
-                const Eigen::Ref<const Eigen::VectorXd>& y) {
-  double sum = 0.0;
-  for (int j = 0; j < lever.cols(); ++j) sum += lever(i, j) * std::abs(x[j] - y[j]);
-  return sum;
-}
-
 }  // namespace
 
 SceneContactModel::SceneContactModel(std::shared_ptr<const CollisionWorld> world,
@@ -146,7 +139,9 @@ class Stepper {
   double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth) {
     ++ws_.counters.refreshes;
     for (int i = 0; i < ws_.nl; ++i)
-      ws_.cache[i] = ws_.cache_valid ? ws_.cache[i] - linkMove(lever_, i, q, ws_.cache_q) : -kInf;
+      ws_.cache[i] = ws_.cache_valid
+                         ? ws_.cache[i] - detail::linkDisplacement(lever_, i, q, ws_.cache_q)
+                         : -kInf;
     world_.refineClearances(q, ws_.cw, horizon, depth, ws_.cache, query_);
     ws_.cache_q = q;
     ws_.cache_valid = true;
@@ -182,7 +177,8 @@ class Stepper {
     if (!ws_.cache_valid) return 0.0;
     double s = kInf;
     for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - linkMove(lever_, i, from, ws_.cache_q) - o_.certify_margin;
+      const double room =
+          ws_.cache[i] - detail::linkDisplacement(lever_, i, from, ws_.cache_q) - o_.certify_margin;
       if (ws_.disp[i] > 0.0) {
         s = std::min(s, room / ws_.disp[i]);
       } else if (room <= 0.0) {
@@ -254,8 +250,9 @@ double SceneContactModel::step(ContactWorkspace& base,
     const bool continuing = ws.have_last && same(from, ws.last_to);
     double worst = kInf, at_to = kInf;
     for (int i = 0; i < ws.nl; ++i) {
-      const double e_from = continuing ? ws.last_e[i] : linkMove(lever, i, from, ws.cache_q);
-      ws.e_to[i] = linkMove(lever, i, to, ws.cache_q);
+      const double e_from =
+          continuing ? ws.last_e[i] : detail::linkDisplacement(lever, i, from, ws.cache_q);
+      ws.e_to[i] = detail::linkDisplacement(lever, i, to, ws.cache_q);
       worst = std::min(worst, ws.cache[i] - std::max(e_from, ws.e_to[i]));
       at_to = std::min(at_to, ws.cache[i] - ws.e_to[i]);
     }
@@ -269,7 +266,8 @@ double SceneContactModel::step(ContactWorkspace& base,
         info.clearance = at_to;
       } else {
         double bmax = 0.0;
-        for (int i = 0; i < ws.nl; ++i) bmax = std::max(bmax, linkMove(lever, i, to, from));
+        for (int i = 0; i < ws.nl; ++i)
+          bmax = std::max(bmax, detail::linkDisplacement(lever, i, to, from));
         info.clearance = st.refresh(to, st.horizon(bmax), true);
       }
       return 1.0;
@@ -278,7 +276,7 @@ double SceneContactModel::step(ContactWorkspace& base,
 
   double bmax = 0.0;
   for (int i = 0; i < ws.nl; ++i) {
-    ws.disp[i] = linkMove(lever, i, to, from);
+    ws.disp[i] = detail::linkDisplacement(lever, i, to, from);
     bmax = std::max(bmax, ws.disp[i]);
   }
 
@@ -384,6 +382,34 @@ long SceneContactModel::narrowPhaseCalls(const ContactWorkspace& ws) {
   checkArgument(w != nullptr,
                 "SceneContactModel::narrowPhaseCalls: not a SceneContactModel workspace");
   return w->cw.narrowPhaseCalls();
+}
+
+}  // namespace imitate
+
+namespace imitate {
+
+int SceneContactModel::linkCount() const { return world_->linkCount(); }
+
+void SceneContactModel::linkClearances(ContactWorkspace& base,
+                                       const Eigen::Ref<const Eigen::VectorXd>& q, double horizon,
+                                       bool penetration_depth,
+                                       Eigen::Ref<Eigen::VectorXd> out) const {
+  SceneContactWorkspace& ws = cast(base, world_.get());
+  checkSize("SceneContactModel::linkClearances q", ws.n, q.size());
+  world_->linkClearances(q, ws.cw, horizon, penetration_depth, out,
+                         QueryOptions{options_.cull, options_.closed_form});
+}
+
+bool SceneContactModel::collides(ContactWorkspace& base,
+                                 const Eigen::Ref<const Eigen::VectorXd>& q) const {
+  SceneContactWorkspace& ws = cast(base, world_.get());
+  checkSize("SceneContactModel::collides q", ws.n, q.size());
+  return world_->collides(q, ws.cw, QueryOptions{options_.cull, options_.closed_form});
+}
+
+double SceneContactModel::displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
+                                            const Eigen::Ref<const Eigen::VectorXd>& to) const {
+  return world_->displacementBound(from, to);
 }
 
 }  // namespace imitate

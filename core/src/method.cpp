@@ -3,19 +3,30 @@
 #include <chrono>
 #include <cstdio>
 
+#include "imitate/core/error.hpp"
+
 namespace imitate {
 
 const char* toString(Status s) {
   switch (s) {
-    case Status::kSuccess: return "success";
-    case Status::kBudgetExhausted: return "budget_exhausted";
-    case Status::kTimeLimit: return "time_limit";
-    case Status::kConverged: return "converged";
-    case Status::kInvalidStart: return "invalid_start";
-    case Status::kInvalidGoal: return "invalid_goal";
-    case Status::kNoSolution: return "no_solution";
-    case Status::kFailure: return "failure";
-    case Status::kCancelled: return "cancelled";
+    case Status::kSuccess:
+      return "success";
+    case Status::kBudgetExhausted:
+      return "budget_exhausted";
+    case Status::kTimeLimit:
+      return "time_limit";
+    case Status::kConverged:
+      return "converged";
+    case Status::kInvalidStart:
+      return "invalid_start";
+    case Status::kInvalidGoal:
+      return "invalid_goal";
+    case Status::kNoSolution:
+      return "no_solution";
+    case Status::kFailure:
+      return "failure";
+    case Status::kCancelled:
+      return "cancelled";
   }
   return "unknown";
 }
@@ -74,8 +85,7 @@ bool TrialBook::recordTrial(const Eigen::Ref<const Eigen::VectorXd>& params, con
   ++s_.trials;
   s_.history.push_back({s_.trials, r.reward.total, r.final_distance, r.collided, r.success});
   // The best trial: a success beats any failure; then the higher reward.
-  const bool better = !s_.final_rollout ||
-                      (r.success && !s_.final_rollout->success) ||
+  const bool better = !s_.final_rollout || (r.success && !s_.final_rollout->success) ||
                       (r.success == s_.final_rollout->success && r.reward.total > s_.best_reward);
   if (better) {
     s_.best_reward = r.reward.total;
@@ -110,6 +120,19 @@ void TrialBook::finish(Status fallback, const std::string& message) {
   }
   s_.status = fallback;
   s_.message = message;
+}
+
+void ProblemRequirements::apply(ProblemOptions& options) const {
+  if (ds_mode) options.ds.mode = *ds_mode;
+}
+
+void ProblemRequirements::check(const Problem& problem, const std::string& method) const {
+  if (contact_model && problem.contact() == nullptr)
+    throw InputError("method '" + method +
+                     "' needs a problem with a contact model (a scene and contact other than "
+                     "none)");
+  if (ds_mode && problem.options().ds.mode != *ds_mode)
+    throw InputError("method '" + method + "' needs a problem built for it (its DS mode differs)");
 }
 
 }  // namespace imitate

@@ -1,5 +1,6 @@
 #include "imitate/core/modulated_ds.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "imitate/core/error.hpp"
@@ -32,7 +33,8 @@ ModulatedDs::ModulatedDs(const DsOptions& options, JointLimits limits, double du
   checkArgument(options_.isValid(&why), why);
   checkArgument(duration_ > 0.0 && std::isfinite(duration_), "ModulatedDs: duration must be > 0");
   checkArgument(limits_.dim() >= 1, "ModulatedDs: limits must have dimension >= 1");
-  steps_ = std::max(1, static_cast<int>(std::lround((duration_ + options_.settle_time) / options_.dt)));
+  steps_ =
+      std::max(1, static_cast<int>(std::lround((duration_ + options_.settle_time) / options_.dt)));
 }
 
 Eigen::VectorXd ModulatedDs::controlTimes() const {
@@ -43,6 +45,27 @@ double ModulatedDs::gamma(double t) const {
   const double s = std::max((duration_ - t) / duration_, 0.0);
   return s * s;
 }
+
+namespace {
+// The proposed step pos -> next goes through the contact model: `next` becomes where the arm
+// ends (a blocking model may cut the step), and `stats` records what the step met. Returns
+// whether the step touched. The DS and the path replay share it, so both score alike.
+bool contactStep(const ContactModel& contact, ContactWorkspace& cws,
+                 const Eigen::Ref<const Eigen::VectorXd>& pos, Eigen::VectorXd& next, int k,
+                 DsRunStats& stats) {
+  StepContact info;
+  const double s = contact.step(cws, pos, next, info);
+  if (s < 1.0) next = pos + s * (next - pos);
+  if (info.contact) {
+    if (!stats.contact) stats.first_contact_step = k;
+    stats.contact = true;
+    ++stats.contact_steps;
+    stats.penetration_sum += info.penetration;
+  }
+  stats.min_clearance = std::min(stats.min_clearance, info.clearance);
+  return info.contact;
+}
+}  // namespace
 
 DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
                             const Eigen::Ref<const Eigen::VectorXd>& start,
@@ -82,8 +105,8 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
     if (options_.mode == DsMode::kModulated) {
       const double g = gamma(t);
       // cmd = (1 - g) (vel + dt alpha (-vel + beta (goal - pos))) + g profile
-      ws.cmd = (1.0 - g) * (ws.vel + (dt * alpha) * (beta * (goal - pos) - ws.vel)) +
-               g * profile.col(k);
+      ws.cmd =
+          (1.0 - g) * (ws.vel + (dt * alpha) * (beta * (goal - pos) - ws.vel)) + g * profile.col(k);
     } else if (t < duration_) {
       ws.cmd = profile.col(k);
     } else {
@@ -94,23 +117,49 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
       double qi = pos[i] + dt * limits_.factor(i, pos[i], ws.cmd[i]) * ws.cmd[i];
       ws.next[i] = std::min(limits_.upper[i], std::max(limits_.lower[i], qi));
     }
-    if (contact) {
-      StepContact info;
-      const double s = contact->step(*contact_ws, pos, ws.next, info);
-      if (s < 1.0) ws.next = pos + s * (ws.next - pos);
-      if (info.contact) {
-        if (!stats.contact) stats.first_contact_step = k;
-        stats.contact = true;
-        ++stats.contact_steps;
-        stats.penetration_sum += info.penetration;
-        if (stick) stuck = true;
-      }
-      stats.min_clearance = std::min(stats.min_clearance, info.clearance);
-    }
+    if (contact && contactStep(*contact, *contact_ws, pos, ws.next, k, stats) && stick)
+      stuck = true;
     tr.t[k + 1] = (k + 1) * dt;
     tr.q.col(k + 1) = ws.next;
     ws.vel = (ws.next - pos) / dt;
     tr.dq.col(k + 1) = ws.vel;
+  }
+  return stats;
+}
+
+DsRunStats ModulatedDs::replay(const Eigen::Ref<const Eigen::MatrixXd>& path, DsWorkspace& ws,
+                               const ContactModel* contact, ContactWorkspace* contact_ws) const {
+  const int n = dim();
+  checkSize("ModulatedDs::replay path rows", n, path.rows());
+  checkSize("ModulatedDs::replay path cols (steps + 1)", steps_ + 1L, path.cols());
+  checkSize("ModulatedDs::replay workspace steps", steps_, ws.traj.steps());
+  checkSize("ModulatedDs::replay workspace dim", n, ws.vel.size());
+  if (contact != nullptr && contact_ws == nullptr)
+    throw std::invalid_argument("ModulatedDs::replay: a contact model needs its workspace");
+  if (!path.allFinite()) throw InputError("the joint path to score is not finite");
+
+  const double dt = options_.dt;
+  Trajectory& tr = ws.traj;
+  DsRunStats stats;
+  tr.t[0] = 0.0;
+  tr.q.col(0) = path.col(0);
+  tr.dq.col(0).setZero();
+  if (contact) stats.min_clearance = contact->clearance(*contact_ws, path.col(0));
+  const bool stick = contact && contact->blocks() && options_.stop_at_contact;
+  bool stuck = false;
+  for (int k = 0; k < steps_; ++k) {
+    auto pos = tr.q.col(k);
+    tr.t[k + 1] = (k + 1) * dt;
+    if (stuck) {
+      tr.q.col(k + 1) = pos;
+      tr.dq.col(k + 1).setZero();
+      continue;
+    }
+    ws.next = path.col(k + 1);
+    if (contact && contactStep(*contact, *contact_ws, pos, ws.next, k, stats) && stick)
+      stuck = true;
+    tr.q.col(k + 1) = ws.next;
+    tr.dq.col(k + 1) = (ws.next - pos) / dt;
   }
   return stats;
 }

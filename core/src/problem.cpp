@@ -95,12 +95,14 @@ Problem::Problem(std::shared_ptr<const ArmModel> arm, VelocityModel model, Probl
 std::vector<std::string> Problem::parameterNames() const {
   std::vector<std::string> names;
   for (int k = 0; k < components(); ++k)
-    for (int j = 0; j < dim(); ++j) names.push_back("mu_" + std::to_string(k) + "_q" + std::to_string(j));
+    for (int j = 0; j < dim(); ++j)
+      names.push_back("mu_" + std::to_string(k) + "_q" + std::to_string(j));
   return names;
 }
 
 void Problem::parameterBounds(double radius, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
-  checkArgument(radius > 0.0 && std::isfinite(radius), "Problem::parameterBounds: radius must be > 0");
+  checkArgument(radius > 0.0 && std::isfinite(radius),
+                "Problem::parameterBounds: radius must be > 0");
   lower = initial_.array() - radius;
   upper = initial_.array() + radius;
 }
@@ -123,7 +125,8 @@ void Problem::profile(const Eigen::Ref<const Eigen::VectorXd>& params,
 const Rollout& Problem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& params,
                                  ProblemWorkspace& ws) const {
   profile(params, ws.profile);
-  const DsRunStats stats = ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
+  const DsRunStats stats =
+      ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
   finish(stats, ws);
   return ws.rollout;
 }
@@ -135,7 +138,8 @@ const Rollout& Problem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& params
   checkSize("Problem exploration cols", steps(), exploration.cols());
   profile(params, ws.profile);
   ws.profile += exploration;
-  const DsRunStats stats = ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
+  const DsRunStats stats =
+      ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
   finish(stats, ws);
   return ws.rollout;
 }
@@ -143,6 +147,18 @@ const Rollout& Problem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& params
 const Rollout& Problem::evaluateProfile(const Eigen::Ref<const Eigen::MatrixXd>& prof,
                                         ProblemWorkspace& ws) const {
   const DsRunStats stats = ds_.run(prof, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
+  finish(stats, ws);
+  return ws.rollout;
+}
+
+const Rollout& Problem::evaluatePath(const Eigen::Ref<const Eigen::MatrixXd>& path,
+                                     ProblemWorkspace& ws) const {
+  checkSize("Problem::evaluatePath path rows", dim(), path.rows());
+  checkSize("Problem::evaluatePath path cols (steps + 1)", steps() + 1L, path.cols());
+  if (!path.allFinite()) throw InputError("the joint path to score is not finite");
+  if ((path.col(0) - start_).cwiseAbs().maxCoeff() > 1e-9)
+    throw std::invalid_argument("Problem::evaluatePath: the path does not begin at the start");
+  const DsRunStats stats = ds_.replay(path, ws.ds, contact_.get(), ws.contact.get());
   finish(stats, ws);
   return ws.rollout;
 }

@@ -28,11 +28,15 @@ RewardParts computeReward(const RewardOptions& options,
   for (long k = 0; k < steps; ++k) dev += (velocities.col(k + 1) - first_profile.col(k)).norm();
   RewardParts r;
   r.deviation = -options.c1 * dev;
-  r.final_distance = -options.c2 * final_distance *
-                     (options.scale_final_by_steps ? static_cast<double>(steps) : 1.0);
+  r.goal_term = -options.c2 * final_distance *
+                (options.scale_final_by_steps ? static_cast<double>(steps) : 1.0);
   r.penetration = -options.c3 * penetration_sum;
-  r.total = r.deviation + r.final_distance + r.penetration;
+  r.total = r.deviation + r.goal_term + r.penetration;
   return r;
+}
+
+std::map<std::string, double> RewardParts::labelled() const {
+  return {{"deviation", deviation}, {"goal_term", goal_term}, {"penetration", penetration}};
 }
 
 }  // namespace imitate

@@ -71,9 +71,7 @@ nlohmann::json toJson(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-void printJson(const nlohmann::json& j) {
-  std::cout << j.dump() << std::endl;
-}
+void printJson(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
 
 void addCommand(CLI::App& app, CLI::App* sub, std::function<void()> run) {
   (void)app;
@@ -167,9 +165,7 @@ nlohmann::json rolloutJson(const Rollout& r) {
   j["min_clearance"] =
       std::isfinite(r.min_clearance) ? nlohmann::json(r.min_clearance) : nlohmann::json(nullptr);
   j["reward"] = r.reward.total;
-  j["reward_parts"] = {{"deviation", r.reward.deviation},
-                       {"final_distance", r.reward.final_distance},
-                       {"penetration", r.reward.penetration}};
+  j["reward_parts"] = r.reward.labelled();
   return j;
 }
 

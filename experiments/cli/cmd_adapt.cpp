@@ -3,7 +3,6 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/trajectory_io.hpp"
@@ -49,12 +48,10 @@ nlohmann::json summaryJson(const Summary& s, std::uint64_t seed,
   if (s.final_rollout) {
     const Rollout& r = *s.final_rollout;
     j["final_distance"] = r.final_distance;
-    j["min_clearance"] = std::isfinite(r.min_clearance) ? nlohmann::json(r.min_clearance)
-                                                        : nlohmann::json(nullptr);
+    j["min_clearance"] =
+        std::isfinite(r.min_clearance) ? nlohmann::json(r.min_clearance) : nlohmann::json(nullptr);
     j["reward"] = r.reward.total;
-    j["reward_parts"] = {{"deviation", r.reward.deviation},
-                         {"final_distance", r.reward.final_distance},
-                         {"penetration", r.reward.penetration}};
+    j["reward_parts"] = r.reward.labelled();
     j["collided"] = r.collided;
   } else {
     j["final_distance"] = nullptr;
@@ -78,11 +75,14 @@ void registerAdaptCommand(CLI::App& app) {
   sub->add_option("--method", a->method, "Method: " + names)->capture_default_str();
   a->problem.add(sub, false);
   sub->add_option("--seed", a->seed, "Seed of the run (recorded in the summary)")->required();
-  sub->add_option("--budget", a->budget, "Trial cap (the paper's 10,000)")->capture_default_str()
+  sub->add_option("--budget", a->budget, "Trial cap (the paper's 10,000)")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_option("--rollouts", a->rollouts, "Rollout cap, counting every rollout (0: = budget)")
-      ->capture_default_str()->check(CLI::NonNegativeNumber);
-  sub->add_option("--max-time", a->max_time, "Wall-time cap [s] (0: none)")->capture_default_str()
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-time", a->max_time, "Wall-time cap [s] (0: none)")
+      ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--continue", a->keep_going,
                 "Continue to the budget after the first success instead of stopping there");
@@ -95,12 +95,14 @@ void registerAdaptCommand(CLI::App& app) {
       auto [k, v] = parseKeyValue(kv);
       spec.options[k] = v;
     }
-    (void)makeMethod(spec);  // validates the name and the options before any work
+    // The method first: it validates the name and the options before any work, and says what
+    // it needs of the Problem, which is then built once (one scene, one collision world).
+    const auto method = makeMethod(spec);
+    const ProblemRequirements req = method->requirements();
     ProblemSetup setup = a->problem.toSetup();
-    adjustProblemOptions(a->method, setup.options);
+    req.apply(setup.options);
     const ResolvedProblem rp = resolveProblem(setup);
-    const auto method =
-        makeMethod(spec, rp.scene ? std::make_shared<const CollisionWorld>(*rp.scene) : nullptr);
+    req.check(*rp.problem, method->name());
     Budget budget;
     budget.max_trials = a->budget;
     budget.max_rollouts = a->rollouts;

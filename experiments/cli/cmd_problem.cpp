@@ -40,7 +40,8 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
     try {
       in = nlohmann::json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
-      return {{"id", nullptr}, {"line", seq}, {"error", std::string("malformed JSON: ") + e.what()}};
+      return {
+          {"id", nullptr}, {"line", seq}, {"error", std::string("malformed JSON: ") + e.what()}};
     }
     nlohmann::json params;
     if (in.is_array()) {
@@ -51,7 +52,8 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
         return {{"id", id}, {"line", seq}, {"error", "missing field 'params'"}};
       params = in["params"];
     } else {
-      return {{"id", nullptr}, {"line", seq},
+      return {{"id", nullptr},
+              {"line", seq},
               {"error", "expected {\"id\": ..., \"params\": [...]} or an array"}};
     }
     if (!params.is_array())
@@ -65,18 +67,20 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
     Eigen::VectorXd x(p.parameterCount());
     for (int i = 0; i < x.size(); ++i) {
       if (!params[i].is_number())
-        return {{"id", id}, {"line", seq}, {"error", "params[" + std::to_string(i) + "] is not a number"}};
+        return {{"id", id},
+                {"line", seq},
+                {"error", "params[" + std::to_string(i) + "] is not a number"}};
       x[i] = params[i].get<double>();
       if (!std::isfinite(x[i]))
-        return {{"id", id}, {"line", seq}, {"error", "params[" + std::to_string(i) + "] is not finite"}};
+        return {{"id", id},
+                {"line", seq},
+                {"error", "params[" + std::to_string(i) + "] is not finite"}};
     }
     const Rollout& r = p.evaluate(x, ws);
     nlohmann::json out;
     out["id"] = id;
     out["reward"] = r.reward.total;
-    out["parts"] = {{"deviation", r.reward.deviation},
-                    {"final_distance", r.reward.final_distance},
-                    {"penetration", r.reward.penetration}};
+    out["parts"] = r.reward.labelled();
     out["final_distance"] = r.final_distance;
     out["min_clearance"] =
         std::isfinite(r.min_clearance) ? nlohmann::json(r.min_clearance) : nlohmann::json(nullptr);
@@ -182,7 +186,8 @@ void registerProblemCommands(CLI::App& app) {
     a->problem.add(sub);
     sub->add_option("--bound-radius", a->bound_radius,
                     "Half-width of the suggested box around the initial means [rad/s]")
-        ->capture_default_str()->check(CLI::PositiveNumber);
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     sub->add_option("--out", a->out, "Output JSON")->required();
     addCommand(app, sub, [a]() {
       const ProblemSetup setup = a->problem.toSetup();
@@ -205,7 +210,8 @@ void registerProblemCommands(CLI::App& app) {
     a->problem.add(sub);
     sub->add_option("--problem", a->problem_file, "Problem JSON written by `imitate problem`");
     sub->add_option("--jobs,-j", a->jobs, "Parallel workers (order and numbers do not change)")
-        ->capture_default_str()->check(CLI::Range(1, 256));
+        ->capture_default_str()
+        ->check(CLI::Range(1, 256));
     sub->add_option("--trajectory-dir", a->trajectory_dir,
                     "Write each rollout's trajectory CSV there as traj_<line>.csv");
     addCommand(app, sub, [a]() {

@@ -4,7 +4,6 @@
 
 #include "imitate/adapt/nac.hpp"
 #include "imitate/baselines/ompl_method.hpp"
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/core/error.hpp"
 
 namespace imitate {
@@ -13,10 +12,11 @@ namespace {
 
 class OmplNacMethod : public Method {
  public:
-  OmplNacMethod(OmplOptions ompl, NacOptions nac, std::shared_ptr<const CollisionWorld> world)
-      : ompl_(std::move(ompl), std::move(world)), nac_(std::move(nac), "nac") {}
+  OmplNacMethod(OmplOptions ompl, NacOptions nac)
+      : ompl_(std::move(ompl)), nac_(std::move(nac), "nac") {}
 
   std::string name() const override { return "ompl+nac"; }
+  ProblemRequirements requirements() const override { return ompl_.requirements(); }
 
   std::map<std::string, std::string> options() const override {
     std::map<std::string, std::string> m;
@@ -34,8 +34,8 @@ class OmplNacMethod : public Method {
     std::map<std::string, double> props;
     for (const auto& [k, v] : s.properties) props["ompl." + k] = v;
     props["hybrid_planning_trials"] = static_cast<double>(s.trials);
-    const bool seeded = s.properties.count("path_found") && s.properties.at("path_found") > 0.0 &&
-                        s.trials > 0;
+    const bool seeded =
+        s.properties.count("path_found") && s.properties.at("path_found") > 0.0 && s.trials > 0;
     props["hybrid_seeded_from_plan"] = seeded ? 1.0 : 0.0;
     s.properties = props;
     if (s.status == Status::kInvalidStart || s.status == Status::kInvalidGoal ||
@@ -106,8 +106,7 @@ std::string keys(const std::map<std::string, std::string>& m) {
 std::vector<std::string> hybridMethodNames() { return {"ompl+nac"}; }
 
 std::unique_ptr<Method> makeHybridMethod(const std::string& name,
-                                         const std::map<std::string, std::string>& options,
-                                         std::shared_ptr<const CollisionWorld> world) {
+                                         const std::map<std::string, std::string>& options) {
   if (name != "ompl+nac") return nullptr;
   OmplOptions ompl;
   ompl.scoring = OmplScoring::kProjected;
@@ -128,13 +127,13 @@ std::unique_ptr<Method> makeHybridMethod(const std::string& name,
       nac.set(k.substr(4), v);
     } else {
       throw InputError("unknown option '" + k + "' for ompl+nac; valid: planner, planning_time, " +
-                       "ompl.<key> (" + keys(ompl.toMap()) + "), nac.<key> (" +
-                       keys(nac.toMap()) + ")");
+                       "ompl.<key> (" + keys(ompl.toMap()) + "), nac.<key> (" + keys(nac.toMap()) +
+                       ")");
     }
   }
   std::string why;
   if (!nac.isValid(&why)) throw InputError(why);
-  return std::make_unique<OmplNacMethod>(ompl, nac, std::move(world));
+  return std::make_unique<OmplNacMethod>(ompl, nac);
 }
 
 }  // namespace imitate

@@ -31,11 +31,12 @@ std::pair<std::string, std::string> parseKeyValue(const std::string& text) {
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-std::unique_ptr<Method> makeMethod(const MethodSpec& spec, std::shared_ptr<const CollisionWorld> world) {
+std::unique_ptr<Method> makeMethod(const MethodSpec& spec) {
   const std::string& n = spec.name;
   if (n == "ds-only") {
     if (!spec.options.empty())
-      throw InputError("method ds-only takes no options (got '" + spec.options.begin()->first + "')");
+      throw InputError("method ds-only takes no options (got '" + spec.options.begin()->first +
+                       "')");
     return std::make_unique<DsOnlyMethod>();
   }
   if (n == "nac" || n == "nac-shared" || n == "nac-no-ds") {
@@ -44,16 +45,13 @@ std::unique_ptr<Method> makeMethod(const MethodSpec& spec, std::shared_ptr<const
     for (const auto& [k, v] : spec.options) o.set(k, v);
     std::string why;
     if (!o.isValid(&why)) throw InputError(why);
-    return std::make_unique<NacMethod>(o, n);
+    return std::make_unique<NacMethod>(
+        o, n, n == "nac-no-ds" ? DsMode::kProfileOnly : DsMode::kModulated);
   }
   if (auto m = makeAdaptPolicyMethod(n, spec.options)) return m;
-  if (auto m = makeHybridMethod(n, spec.options, world)) return m;
-  if (auto m = makeBaselineMethod(n, spec.options, world)) return m;
+  if (auto m = makeHybridMethod(n, spec.options)) return m;
+  if (auto m = makeBaselineMethod(n, spec.options)) return m;
   throw InputError("unknown method '" + n + "'; valid: " + joined(methodNames()));
-}
-
-void adjustProblemOptions(const std::string& method, ProblemOptions& options) {
-  if (method == "nac-no-ds") options.ds.mode = DsMode::kProfileOnly;
 }
 
 Summary DsOnlyMethod::solve(const Problem& problem, const Budget& budget, Rng& rng) const {
@@ -62,7 +60,9 @@ Summary DsOnlyMethod::solve(const Problem& problem, const Budget& budget, Rng& r
   s.method = name();
   TrialBook book(budget, s);
   auto ws = problem.makeWorkspace();
-  if (book.canTrial()) book.recordTrial(problem.initialParameters(), problem.evaluate(problem.initialParameters(), *ws));
+  if (book.canTrial())
+    book.recordTrial(problem.initialParameters(),
+                     problem.evaluate(problem.initialParameters(), *ws));
   s.final_params = problem.initialParameters();
   book.finish(Status::kNoSolution, "the DS alone does not succeed from this start");
   return s;

@@ -8,7 +8,8 @@ namespace imitate {
 
 namespace {
 std::shared_ptr<const Scene> sceneFor(const ProblemSetup& s) {
-  if (!s.scene_yaml.empty()) return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene"));
+  if (!s.scene_yaml.empty())
+    return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene"));
   return resolveScene(s.scene_path);
 }
 VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
@@ -24,6 +25,14 @@ VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
   }
   if (!scene) throw InputError("the pure DS (no arm) needs --model");
   return learnDefaultModel(scene->arm, scene->task, s.default_model);
+}
+// The Problem's contact model, holding the one collision world of the scene (null for "none").
+std::shared_ptr<const ContactModel> contactFor(const Scene& scene, const std::string& contact) {
+  if (contact == "none") return nullptr;
+  ContactOptions co;
+  co.mode = parseContactMode(contact);
+  return std::make_shared<const SceneContactModel>(std::make_shared<const CollisionWorld>(scene),
+                                                   co);
 }
 }  // namespace
 
@@ -47,8 +56,10 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
     VelocityModel model = modelFor(s, nullptr);
     const int n = model.outputDim();
     if (s.start->size() != n)
-      throw InputError("--start: expected " + std::to_string(n) + " values (the model's output "
-                       "dimension), got " + std::to_string(s.start->size()));
+      throw InputError("--start: expected " + std::to_string(n) +
+                       " values (the model's output "
+                       "dimension), got " +
+                       std::to_string(s.start->size()));
     if (s.goal->size() != n)
       throw InputError("--goal: expected " + std::to_string(n) + " values, got " +
                        std::to_string(s.goal->size()));
@@ -75,9 +86,10 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
     if (s.start_index <= 0) throw InputError("give --start-index i (1-based) or --start q0,q1,...");
     const int count = scene.task.startCount();
     if (s.start_index > count)
-      throw InputError("--start-index " + std::to_string(s.start_index) + " is out of range: the "
-                       "scene has " + std::to_string(count) + " starts (1.." +
-                       std::to_string(count) + ")");
+      throw InputError("--start-index " + std::to_string(s.start_index) +
+                       " is out of range: the "
+                       "scene has " +
+                       std::to_string(count) + " starts (1.." + std::to_string(count) + ")");
     start = scene.task.startPostures(scene.arm)[s.start_index - 1];
   }
   if (s.goal) {
@@ -88,16 +100,10 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
   } else {
     goal = scene.task.goalPosture(scene.arm);
   }
-  std::shared_ptr<const ContactModel> contact;
-  if (s.contact != "none") {
-    ContactOptions co;
-    co.mode = parseContactMode(s.contact);
-    contact = std::make_shared<const SceneContactModel>(
-        std::make_shared<const CollisionWorld>(scene), co);
-  }
+  std::shared_ptr<const ContactModel> contact = contactFor(scene, s.contact);
   auto arm = std::make_shared<const ArmModel>(scene.arm);
-  out.problem = std::make_shared<const Problem>(arm, std::move(model), s.options, start, goal,
-                                                contact);
+  out.problem =
+      std::make_shared<const Problem>(arm, std::move(model), s.options, start, goal, contact);
   return out;
 }
 
@@ -107,15 +113,10 @@ ProblemFactory::ProblemFactory(const ProblemSetup& setup, const std::optional<Re
   scene_ = sceneFor(setup);
   model_ = modelFor(setup, scene_.get());
   if (model_.outputDim() != scene_->arm.dof())
-    throw InputError("the model has " + std::to_string(model_.outputDim()) + " outputs but the arm " +
-                     std::to_string(scene_->arm.dof()) + " joints");
+    throw InputError("the model has " + std::to_string(model_.outputDim()) +
+                     " outputs but the arm " + std::to_string(scene_->arm.dof()) + " joints");
   arm_ = std::make_shared<const ArmModel>(scene_->arm);
-  world_ = std::make_shared<const CollisionWorld>(*scene_);
-  if (setup.contact != "none") {
-    ContactOptions co;
-    co.mode = parseContactMode(setup.contact);
-    contact_ = std::make_shared<const SceneContactModel>(world_, co);
-  }
+  contact_ = contactFor(*scene_, setup.contact);
   ReachingTask task = starts ? *starts : scene_->task;
   if (starts) {
     // Custom starts keep the scene's target and rest posture.
@@ -128,12 +129,14 @@ ProblemFactory::ProblemFactory(const ProblemSetup& setup, const std::optional<Re
   goal_ = setup.goal ? *setup.goal : scene_->task.goalPosture(scene_->arm);
 }
 
-std::shared_ptr<const Problem> ProblemFactory::make(int index1, const ProblemOptions& options) const {
+std::shared_ptr<const Problem> ProblemFactory::make(int index1,
+                                                    const ProblemOptions& options) const {
   if (index1 < 1 || index1 > startCount())
     throw InputError("start " + std::to_string(index1) + " is out of range (1.." +
                      std::to_string(startCount()) + ")");
   try {
-    return std::make_shared<const Problem>(arm_, model_, options, starts_[index1 - 1], goal_, contact_);
+    return std::make_shared<const Problem>(arm_, model_, options, starts_[index1 - 1], goal_,
+                                           contact_);
   } catch (const InputError& e) {
     throw InputError("start " + std::to_string(index1) + ": " + e.what());
   }

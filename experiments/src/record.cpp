@@ -36,9 +36,7 @@ std::string cellRecord(const CellInfo& info, const Summary& s, const Problem& pr
     j["min_clearance"] = finite(r.min_clearance);
     j["collided"] = r.collided;
     j["reward"] = r.reward.total;
-    j["reward_parts"] = {{"deviation", r.reward.deviation},
-                         {"final_distance", r.reward.final_distance},
-                         {"penetration", r.reward.penetration}};
+    j["reward_parts"] = r.reward.labelled();
     if (info.keep_path && problem.arm()) {
       const Eigen::Matrix3Xd hand = problem.handPath(r.traj);
       const int n = static_cast<int>(hand.cols());

@@ -41,7 +41,8 @@ std::string cellKey(const ExperimentSpec& spec, const Cell& c) {
 }
 
 std::uint64_t cellSeed(const ExperimentSpec& spec, const Cell& c) {
-  return deriveSeed(spec.seed, "start=" + std::to_string(c.start) + "/run=" + std::to_string(c.run));
+  return deriveSeed(spec.seed,
+                    "start=" + std::to_string(c.start) + "/run=" + std::to_string(c.run));
 }
 
 std::vector<Cell> experimentCells(const ExperimentSpec& spec, int start_count) {
@@ -137,57 +138,61 @@ std::string isoNow() {
 }
 
 ExperimentContext::ExperimentContext(const ExperimentSpec& s) : spec(s) {
-    factory = std::make_unique<ProblemFactory>(spec.setup, spec.starts.override_starts);
-    cells = experimentCells(spec, factory->startCount());
-    // Build every Problem up front (cheap), so workers only read.
-    for (const Cell& c : cells) {
-      const std::string key = spec.methods[c.method].name + "|" + std::to_string(c.start);
-      if (problems.count(key)) continue;
-      ProblemOptions o = spec.setup.options;
-      adjustProblemOptions(spec.methods[c.method].name, o);
-      problems[key] = factory->make(c.start, o);
-    }
+  factory = std::make_unique<ProblemFactory>(spec.setup, spec.starts.override_starts);
+  cells = experimentCells(spec, factory->startCount());
+  // Build every Method and Problem up front (cheap), so workers only read. Each Problem is
+  // built as its method requires (Method::requirements()).
+  for (const MethodSpec& ms : spec.methods) methods.push_back(makeMethod(ms));
+  for (const Cell& c : cells) {
+    const std::string key = std::to_string(c.method) + "|" + std::to_string(c.start);
+    if (problems.count(key)) continue;
+    const ProblemRequirements req = methods[c.method]->requirements();
+    ProblemOptions o = spec.setup.options;
+    req.apply(o);
+    auto problem = factory->make(c.start, o);
+    req.check(*problem, spec.methods[c.method].name);
+    problems[key] = std::move(problem);
   }
+}
 
 std::string ExperimentContext::headerLine(int workers, int ranks) const {
-    json h;
-    h["type"] = "header";
-    h["format"] = "imitate-results/1";
-    h["spec"] = json::parse(spec.toJson());
-    h["spec_hash"] = std::to_string(std::hash<std::string>{}(spec.toJson()));
-    h["started"] = isoNow();
-    h["host"] = hostName();
-    h["cpu"] = cpuName();
-    h["workers"] = workers;
-    h["mpi_ranks"] = ranks;
-    h["git_revision"] = IMITATE_GIT_REVISION;
-    h["versions"] = {{"imitate", "0.1.0"},
-                     {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
-                                   std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                                   std::to_string(EIGEN_MINOR_VERSION)},
-                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                           std::to_string(NLOHMANN_JSON_VERSION_MINOR)},
-                     {"compiler", __VERSION__}};
-    h["cells"] = cells.size();
-    return h.dump();
-  }
+  json h;
+  h["type"] = "header";
+  h["format"] = "imitate-results/1";
+  h["spec"] = json::parse(spec.toJson());
+  h["spec_hash"] = std::to_string(std::hash<std::string>{}(spec.toJson()));
+  h["started"] = isoNow();
+  h["host"] = hostName();
+  h["cpu"] = cpuName();
+  h["workers"] = workers;
+  h["mpi_ranks"] = ranks;
+  h["git_revision"] = IMITATE_GIT_REVISION;
+  h["versions"] = {
+      {"imitate", "0.1.0"},
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                    "." + std::to_string(EIGEN_MINOR_VERSION)},
+      {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                            std::to_string(NLOHMANN_JSON_VERSION_MINOR)},
+      {"compiler", __VERSION__}};
+  h["cells"] = cells.size();
+  return h.dump();
+}
 
-  // Runs one cell; returns its record line, or "" when it was cancelled.
+// Runs one cell; returns its record line, or "" when it was cancelled.
 std::string ExperimentContext::runCell(const Cell& c, const std::atomic<bool>* stop) const {
-    const MethodSpec& ms = spec.methods[c.method];
-    const auto& problem = problems.at(ms.name + "|" + std::to_string(c.start));
-    const auto method = makeMethod(ms, factory->world());
-    Budget budget = spec.budget;
-    budget.cancel = stop;
-    const std::uint64_t seed = cellSeed(spec, c);
-    Rng rng(seed);
-    const Summary s = method->solve(*problem, budget, rng);
-    if (s.status == Status::kCancelled) return "";
-    CellInfo info{cellKey(spec, c), ms.name, method->options(), c.start, c.run, seed,
-                  /*keep_path=*/c.run == 1};
-    return cellRecord(info, s, *problem);
-  }
-
+  const MethodSpec& ms = spec.methods[c.method];
+  const auto& problem = problems.at(std::to_string(c.method) + "|" + std::to_string(c.start));
+  const Method* method = methods[c.method].get();
+  Budget budget = spec.budget;
+  budget.cancel = stop;
+  const std::uint64_t seed = cellSeed(spec, c);
+  Rng rng(seed);
+  const Summary s = method->solve(*problem, budget, rng);
+  if (s.status == Status::kCancelled) return "";
+  CellInfo info{cellKey(spec, c),        ms.name, method->options(), c.start, c.run, seed,
+                /*keep_path=*/c.run == 1};
+  return cellRecord(info, s, *problem);
+}
 
 // The inputs the report's figures need, written once (they are deterministic): the resolved
 // scene, the demonstrations the default model was learned from, and the model's GMR profile.
@@ -196,7 +201,8 @@ void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
   if (!fs::exists(d / "scene.json")) {
     std::ofstream(d / "scene.json") << sceneToJson(ctx.factory->scene()) << '\n';
   }
-  if (!fs::exists(d / "model.json")) saveVelocityModel(ctx.factory->model(), (d / "model.json").string());
+  if (!fs::exists(d / "model.json"))
+    saveVelocityModel(ctx.factory->model(), (d / "model.json").string());
   if (!fs::exists(d / "profile.csv")) {
     const VelocityModel& m = ctx.factory->model();
     const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(151, 0.0, m.duration);
@@ -213,19 +219,21 @@ void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
   }
 }
 
-std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, int workers, int ranks,
-                          std::set<std::string>& done, long& skipped) {
+std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, int workers,
+                          int ranks, std::set<std::string>& done, long& skipped) {
   if (o.out_dir.empty()) throw InputError("--out DIR is required");
   fs::create_directories(o.out_dir);
   writeInputs(ctx, o.out_dir);
   const std::string path = (fs::path(o.out_dir) / "results.jsonl").string();
   const bool exists = fs::exists(path) && fs::file_size(path) > 0;
   if (exists && !o.resume)
-    throw InputError(path + " already holds results: pass --resume to continue it, or another --out");
+    throw InputError(path +
+                     " already holds results: pass --resume to continue it, or another --out");
   if (exists) {
     const StoredResults st = readResults(path, /*repair=*/true);
     if (st.dropped_lines > 0)
-      std::cerr << "resume: dropped " << st.dropped_lines << " torn or invalid line(s) of " << path << "\n";
+      std::cerr << "resume: dropped " << st.dropped_lines << " torn or invalid line(s) of " << path
+                << "\n";
     if (!st.header.empty()) {
       const json h = json::parse(st.header);
       if (h.value("spec", json()) != json::parse(ctx.spec.toJson()))
@@ -248,7 +256,8 @@ std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, 
 RunOutcome runExperiment(const ExperimentSpec& spec, const RunnerOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const ExperimentContext ctx(spec);
-  int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   RunOutcome out;
   out.cells_total = static_cast<long>(ctx.cells.size());
   std::set<std::string> done;
@@ -282,7 +291,8 @@ RunOutcome runExperiment(const ExperimentSpec& spec, const RunnerOptions& o) {
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 0; w < std::min<int>(jobs, std::max<size_t>(todo.size(), 1)); ++w) pool.emplace_back(worker);
+  for (int w = 0; w < std::min<int>(jobs, std::max<size_t>(todo.size(), 1)); ++w)
+    pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   progress.finish();
   if (!first_error.empty()) throw InputError("experiment cell failed: " + first_error);

@@ -6,12 +6,12 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdio>
+#include <iostream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <set>
-#include <cstdio>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -57,8 +57,12 @@ class Appender {
 class Progress {
  public:
   Progress(long total, long skipped, bool enabled, double interval)
-      : total_(total), done_(skipped), enabled_(enabled), interval_(interval),
-        tty_(::isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
+      : total_(total),
+        done_(skipped),
+        enabled_(enabled),
+        interval_(interval),
+        tty_(::isatty(STDERR_FILENO) == 1),
+        start_(std::chrono::steady_clock::now()) {}
   void cellDone(bool success) {
     std::lock_guard<std::mutex> lock(mu_);
     ++done_;
@@ -111,13 +115,15 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_{};
 };
 
-
 // The pieces shared by the thread and the MPI runners.
 struct ExperimentContext {
   ExperimentSpec spec;
   std::unique_ptr<ProblemFactory> factory;
   std::vector<Cell> cells;
-  std::map<std::string, std::shared_ptr<const Problem>> problems;  // by "<method>|<start>"
+  // One Method per spec method (methods are immutable; cells share them), and the Problems they
+  // need, by "<method index>|<start>".
+  std::vector<std::unique_ptr<Method>> methods;
+  std::map<std::string, std::shared_ptr<const Problem>> problems;
 
   explicit ExperimentContext(const ExperimentSpec& s);
   std::string headerLine(int workers, int ranks) const;

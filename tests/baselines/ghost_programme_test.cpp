@@ -1,10 +1,11 @@
 // GhostProgramme: the ghost rollout ignores contact, the segments cover every step once, the
-// clearance constraints match brute-force distance queries, and the contact-model fallback agrees
-// with the world.
+// clearance constraints (from the Problem's contact model) match brute-force distance queries of
+// an independent world.
 #include "imitate/baselines/ghost_programme.hpp"
 
 #include <gtest/gtest.h>
 
+#include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/random.hpp"
 #include "imitate/experiments/problem_setup.hpp"
@@ -32,7 +33,7 @@ const SceneCase& scene() {
 
 TEST(GhostProgramme, WithoutClearanceSourceOnlyTheFinalDistanceIsConstrained) {
   const auto c = testing_baselines::makeQuadraticCase();
-  const GhostProgramme gp(*c.problem, nullptr);
+  const GhostProgramme gp(*c.problem);
   EXPECT_EQ(gp.constraints(), 1);
   EXPECT_FALSE(gp.hasClearance());
   EXPECT_DOUBLE_EQ(gp.finalBound(), 0.8 * c.problem->options().success_epsilon);
@@ -52,7 +53,7 @@ TEST(GhostProgramme, SegmentsCoverEveryStepOnce) {
   for (int m : {1, 7, 20, p.steps(), p.steps() + 50}) {
     GhostProgrammeOptions o;
     o.constraint_points = m;
-    const GhostProgramme gp(p, scene().world.get(), o);
+    const GhostProgramme gp(p, o);
     ASSERT_EQ(gp.segments(), std::min(m, p.steps()));
     int next = 1;
     for (int i = 0; i < gp.segments(); ++i) {
@@ -63,17 +64,17 @@ TEST(GhostProgramme, SegmentsCoverEveryStepOnce) {
     }
     EXPECT_EQ(next, p.steps() + 1);
     o.segment_min = false;
-    const GhostProgramme ends(p, scene().world.get(), o);
+    const GhostProgramme ends(p, o);
     for (int i = 0; i < ends.segments(); ++i)
       EXPECT_EQ(ends.segment(i).first, ends.segment(i).second);
   }
-  EXPECT_THROW(GhostProgramme(p, nullptr, GhostProgrammeOptions{0}), std::invalid_argument);
+  EXPECT_THROW(GhostProgramme(p, GhostProgrammeOptions{0}), std::invalid_argument);
 }
 
 TEST(GhostProgramme, TheGhostPassesThroughAndTheConstraintsMatchBruteForce) {
   const SceneCase& sc = scene();
   const Problem& p = *sc.rp.problem;
-  const GhostProgramme gp(p, sc.world.get());
+  const GhostProgramme gp(p);
   ASSERT_EQ(gp.constraints(), 21);
   auto ws = gp.makeWorkspace();
   Eigen::VectorXd g(gp.constraints());
@@ -104,25 +105,30 @@ TEST(GhostProgramme, TheGhostPassesThroughAndTheConstraintsMatchBruteForce) {
   }
 }
 
-TEST(GhostProgramme, TheContactModelFallbackAgreesWithTheWorld) {
+TEST(GhostProgramme, WithAnInfiniteHorizonEveryConstraintIsTheExactSegmentMinimum) {
   const SceneCase& sc = scene();
   const Problem& p = *sc.rp.problem;
   GhostProgrammeOptions o;
   o.clearance_horizon = std::numeric_limits<double>::infinity();
-  const GhostProgramme with_world(p, sc.world.get(), o), with_contact(p, nullptr, o);
-  ASSERT_EQ(with_contact.constraints(), 21);
-  auto a = with_world.makeWorkspace();
-  auto b = with_contact.makeWorkspace();
-  Eigen::VectorXd ga(21), gb(21);
-  double fa, fb;
+  const GhostProgramme gp(p, o);
+  ASSERT_EQ(gp.constraints(), 21);
+  auto ws = gp.makeWorkspace();
+  auto cws = sc.world->makeWorkspace();
+  Eigen::VectorXd g(21);
+  double f = 0.0;
   Rng rng(5);
   for (int trial = 0; trial < 5; ++trial) {
     Eigen::VectorXd mu = p.initialParameters();
     for (int i = 0; i < mu.size(); ++i) mu[i] += 0.2 * rng.normal();
-    with_world.evaluate(mu, a, fa, ga);
-    with_contact.evaluate(mu, b, fb, gb);
-    EXPECT_EQ(fa, fb);
-    EXPECT_LT((ga - gb).cwiseAbs().maxCoeff(), 1e-6);
+    gp.evaluate(mu, ws, f, g);
+    const Trajectory& traj = ws.problem->rollout.traj;
+    for (int i = 0; i < gp.segments(); ++i) {
+      const auto [first, last] = gp.segment(i);
+      double c = std::numeric_limits<double>::infinity();
+      for (int k = first; k <= last; ++k)
+        c = std::min(c, sc.world->distance(traj.q.col(k), cws, QueryOptions{false}).distance);
+      EXPECT_NEAR(g[1 + i], c, 1e-6) << "trial " << trial << " segment " << i;
+    }
   }
 }
 

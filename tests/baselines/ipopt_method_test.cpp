@@ -46,11 +46,10 @@ const SceneCase& scene() {
   return c;
 }
 
-IpoptMethod ipopt(std::map<std::string, std::string> options = {},
-                  std::shared_ptr<const CollisionWorld> world = nullptr) {
+IpoptMethod ipopt(std::map<std::string, std::string> options = {}) {
   IpoptOptions o;
   for (const auto& [k, v] : options) o.set(k, v);
-  return IpoptMethod(o, std::move(world));
+  return IpoptMethod(o);
 }
 
 TEST(IpoptOptions, DefaultsAreValidAndRoundTripThroughText) {
@@ -86,12 +85,12 @@ TEST(IpoptOptions, BadKeysAndValuesAreInputErrors) {
   EXPECT_THAT(why, HasSubstr("final_margin"));
   EXPECT_THROW(IpoptMethod{o}, InputError);
   try {
-    makeBaselineMethod("ipopt", {{"tolerance", "1"}}, nullptr);
+    makeBaselineMethod("ipopt", {{"tolerance", "1"}});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("acceptable_tol"));
   }
-  const auto m = makeBaselineMethod("ipopt", {{"constraint_points", "10"}}, nullptr);
+  const auto m = makeBaselineMethod("ipopt", {{"constraint_points", "10"}});
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "ipopt");
   EXPECT_EQ(m->options().at("constraint_points"), "10");
@@ -141,7 +140,7 @@ TEST(IpoptMethod, ReachesTheKnownConstrainedOptimumOfTheTestProblem) {
   b.stop_at_success = false;
   Rng rng(1);
   const Summary s = ipopt().solve(p, b, rng);
-  EXPECT_EQ(s.properties.at("constraints"), 1.0);  // no world, no contact: no clearance
+  EXPECT_EQ(s.properties.at("constraints"), 1.0);  // no contact model: no clearance
   EXPECT_EQ(s.properties.at("forced_stop"), static_cast<double>(ForcedStop::kNone));
   const int code = static_cast<int>(s.properties.at("ipopt_status"));
   EXPECT_TRUE(code == Ipopt::Solve_Succeeded || code == Ipopt::Solved_To_Acceptable_Level)
@@ -178,7 +177,7 @@ TEST(IpoptMethod, NeverSpendsMoreThanTheBudget) {
     b.max_trials = cap;
     b.stop_at_success = false;
     Rng rng(2);
-    const Summary s = ipopt({}, scene().world).solve(*scene().rp.problem, b, rng);
+    const Summary s = ipopt({}).solve(*scene().rp.problem, b, rng);
     EXPECT_LE(s.rollouts, cap) << s.message;
     EXPECT_EQ(s.status, s.first_success_trial > 0 ? Status::kSuccess : Status::kBudgetExhausted)
         << cap << ": " << s.message;
@@ -199,7 +198,7 @@ TEST(IpoptMethod, FindsACollisionFreeSuccessWhereTheDsAloneFails) {
   Budget b;
   b.max_trials = 3000;
   Rng rng(1);
-  const Summary s = ipopt({}, sc.world).solve(p, b, rng);
+  const Summary s = ipopt({}).solve(p, b, rng);
   ASSERT_EQ(s.status, Status::kSuccess) << s.message;
   EXPECT_EQ(s.properties.at("constraints"), 21.0);
   EXPECT_LE(s.rollouts, 3000);
@@ -214,7 +213,7 @@ TEST(IpoptMethod, FindsACollisionFreeSuccessWhereTheDsAloneFails) {
     EXPECT_FALSE(sc.world->collides(again.traj.q.col(k), cws)) << k;
 }
 
-TEST(IpoptMethod, WithoutAWorldTheProblemsContactModelMeasuresClearance) {
+TEST(IpoptMethod, TheProblemsContactModelMeasuresClearanceExactlyWithAnInfiniteHorizon) {
   const Problem& p = *scene().rp.problem;
   Budget b;
   b.max_trials = 3000;
@@ -222,11 +221,14 @@ TEST(IpoptMethod, WithoutAWorldTheProblemsContactModelMeasuresClearance) {
   const Summary s = ipopt({{"clearance_horizon", "inf"}}).solve(p, b, rng);
   EXPECT_EQ(s.properties.at("constraints"), 21.0);
   EXPECT_EQ(s.status, Status::kSuccess) << s.message;
-  // The same numbers as with the world and exact clearances.
-  Rng rng2(1);
-  const Summary w = ipopt({{"clearance_horizon", "inf"}}, scene().world).solve(p, b, rng2);
-  EXPECT_EQ(w.rollouts, s.rollouts);
-  EXPECT_LT((w.best_params - s.best_params).norm(), 1e-6);
+  // The constrained clearance it reports is an exact distance of the independent world.
+  ASSERT_TRUE(s.final_rollout);
+  auto cws = scene().world->makeWorkspace();
+  double smallest = std::numeric_limits<double>::infinity();
+  for (int k = 1; k <= s.final_rollout->traj.steps(); ++k)
+    smallest =
+        std::min(smallest, scene().world->distance(s.final_rollout->traj.q.col(k), cws).distance);
+  EXPECT_GT(smallest, 0.0);
 }
 
 TEST(IpoptMethod, ThreadsAndParallelSolvesGiveTheSameResult) {
@@ -235,9 +237,9 @@ TEST(IpoptMethod, ThreadsAndParallelSolvesGiveTheSameResult) {
   b.max_trials = 400;
   b.stop_at_success = false;
   Rng rng(3);
-  const Summary one = ipopt({}, scene().world).solve(p, b, rng);
+  const Summary one = ipopt({}).solve(p, b, rng);
   Rng rng2(3);
-  const Summary two = ipopt({{"threads", "2"}}, scene().world).solve(p, b, rng2);
+  const Summary two = ipopt({{"threads", "2"}}).solve(p, b, rng2);
   EXPECT_EQ(one.rollouts, two.rollouts);
   EXPECT_EQ(one.trials, two.trials);
   EXPECT_EQ(one.final_params, two.final_params);
@@ -245,11 +247,11 @@ TEST(IpoptMethod, ThreadsAndParallelSolvesGiveTheSameResult) {
   Summary par[2];
   std::thread t0([&] {
     Rng r(3);
-    par[0] = ipopt({}, scene().world).solve(p, b, r);
+    par[0] = ipopt({}).solve(p, b, r);
   });
   std::thread t1([&] {
     Rng r(3);
-    par[1] = ipopt({}, scene().world).solve(p, b, r);
+    par[1] = ipopt({}).solve(p, b, r);
   });
   t0.join();
   t1.join();
@@ -279,7 +281,7 @@ TEST(IpoptMethod, WallTimeCapIsATimeLimit) {
   b.max_trials = 100000;
   b.max_wall_time_s = 1e-9;
   Rng rng(1);
-  const Summary s = ipopt({}, scene().world).solve(*scene().rp.problem, b, rng);
+  const Summary s = ipopt({}).solve(*scene().rp.problem, b, rng);
   EXPECT_EQ(s.status, Status::kTimeLimit) << s.message;
   EXPECT_EQ(s.trials, 0);
 }

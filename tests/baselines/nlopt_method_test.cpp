@@ -117,7 +117,7 @@ TEST(NloptMethod, UnknownAlgorithmListsTheValidNames) {
     EXPECT_THAT(e.what(), HasSubstr("LD_SLSQP"));
   }
   try {
-    makeBaselineMethod("nlopt:LN_FOO", {}, nullptr);
+    makeBaselineMethod("nlopt:LN_FOO", {});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("LN_FOO"));
@@ -139,22 +139,22 @@ TEST(BaselineRegistry, NamesOptionsAndChaining) {
   EXPECT_THAT(names, ::testing::Contains("nlopt:G_MLSL_LDS"));
   EXPECT_THAT(names, ::testing::Contains("ipopt"));
   EXPECT_EQ(names.size(), nloptListedAlgorithms().size() + 1 + 2 * omplListedPlanners().size());
-  EXPECT_EQ(makeBaselineMethod("nac", {}, nullptr), nullptr);
-  EXPECT_EQ(makeBaselineMethod("ds-only", {}, nullptr), nullptr);
-  const auto m = makeBaselineMethod("nlopt:GN_ISRES", {{"bound_radius", "0.5"}}, nullptr);
+  EXPECT_EQ(makeBaselineMethod("nac", {}), nullptr);
+  EXPECT_EQ(makeBaselineMethod("ds-only", {}), nullptr);
+  const auto m = makeBaselineMethod("nlopt:GN_ISRES", {{"bound_radius", "0.5"}});
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "nlopt:GN_ISRES");
   EXPECT_EQ(m->options().at("bound_radius"), "0.5");
   EXPECT_EQ(m->options().count("algorithm"), 0u);
   try {
-    makeBaselineMethod("nlopt:LN_COBYLA", {{"radius", "1"}}, nullptr);
+    makeBaselineMethod("nlopt:LN_COBYLA", {{"radius", "1"}});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("unknown option 'radius'"));
     EXPECT_THAT(e.what(), HasSubstr("bound_radius"));
   }
   // An algorithm outside the listed ones is still accepted by its NLopt name.
-  EXPECT_NE(makeBaselineMethod("nlopt:LD_CCSAQ", {}, nullptr), nullptr);
+  EXPECT_NE(makeBaselineMethod("nlopt:LD_CCSAQ", {}), nullptr);
 }
 
 TEST(NloptStatus, MapsEveryReturnCode) {

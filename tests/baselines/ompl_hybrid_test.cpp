@@ -33,10 +33,11 @@ const Case& scene(int start) {
 
 TEST(OmplHybrid, NamesAndOptions) {
   EXPECT_EQ(hybridMethodNames(), std::vector<std::string>{"ompl+nac"});
-  EXPECT_EQ(makeHybridMethod("nac", {}, scene(9).world), nullptr);
-  auto m = makeHybridMethod("ompl+nac", {{"planner", "PRMstar"}, {"planning_time", "0.2"},
-                                         {"nac.exploration", "2"}, {"ompl.clearance", "0.01"}},
-                            scene(9).world);
+  EXPECT_EQ(makeHybridMethod("nac", {}), nullptr);
+  auto m = makeHybridMethod("ompl+nac", {{"planner", "PRMstar"},
+                                         {"planning_time", "0.2"},
+                                         {"nac.exploration", "2"},
+                                         {"ompl.clearance", "0.01"}});
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "ompl+nac");
   const auto o = m->options();
@@ -44,20 +45,24 @@ TEST(OmplHybrid, NamesAndOptions) {
   EXPECT_EQ(o.at("planning_time"), "0.2");
   EXPECT_EQ(o.at("nac.exploration"), "2");
   EXPECT_EQ(o.at("ompl.clearance"), "0.01");
-  EXPECT_THROW(makeHybridMethod("ompl+nac", {{"planner", "Nope"}}, scene(9).world), InputError);
-  EXPECT_THROW(makeHybridMethod("ompl+nac", {{"bogus", "1"}}, scene(9).world), InputError);
-  EXPECT_THROW(makeHybridMethod("ompl+nac", {{"nac.bogus", "1"}}, scene(9).world), InputError);
-  auto bare = makeHybridMethod("ompl+nac", {}, nullptr);  // validates; solving needs the world
+  EXPECT_THROW(makeHybridMethod("ompl+nac", {{"planner", "Nope"}}), InputError);
+  EXPECT_THROW(makeHybridMethod("ompl+nac", {{"bogus", "1"}}), InputError);
+  EXPECT_THROW(makeHybridMethod("ompl+nac", {{"nac.bogus", "1"}}), InputError);
+  auto bare = makeHybridMethod("ompl+nac", {});  // solving needs the Problem's contact model
   ASSERT_NE(bare, nullptr);
+  EXPECT_TRUE(bare->requirements().contact_model);
+  ProblemSetup setup;
+  setup.start_index = 9;
+  setup.contact = "none";
   Rng rng(1);
-  EXPECT_THROW(bare->solve(*scene(9).rp.problem, Budget{}, rng), InputError);
+  EXPECT_THROW(bare->solve(*resolveProblem(setup).problem, Budget{}, rng), InputError);
 }
 
 TEST(OmplHybrid, OneBudgetOneSummary) {
   const Case& c = scene(9);
   // A path nobody can score well: a validity-check cap of 1 finds no path, so NAC starts from
   // the model's means and spends the rest of the budget.
-  auto m = makeHybridMethod("ompl+nac", {{"ompl.max_validity_checks", "1"}}, c.world);
+  auto m = makeHybridMethod("ompl+nac", {{"ompl.max_validity_checks", "1"}});
   Budget b;
   b.max_trials = 40;
   Rng rng(4);
@@ -66,7 +71,8 @@ TEST(OmplHybrid, OneBudgetOneSummary) {
   EXPECT_LE(s.trials, 40);
   EXPECT_LE(s.rollouts, 40);
   EXPECT_EQ(static_cast<long>(s.history.size()), s.trials);
-  for (std::size_t i = 0; i < s.history.size(); ++i) EXPECT_EQ(s.history[i].trial, static_cast<long>(i) + 1);
+  for (std::size_t i = 0; i < s.history.size(); ++i)
+    EXPECT_EQ(s.history[i].trial, static_cast<long>(i) + 1);
   EXPECT_EQ(s.properties.at("hybrid_seeded_from_plan"), 0.0);
   EXPECT_EQ(s.properties.at("ompl.path_found"), 0.0);
 
@@ -75,7 +81,7 @@ TEST(OmplHybrid, OneBudgetOneSummary) {
   Budget b2;
   b2.max_trials = 30;
   b2.stop_at_success = false;
-  auto m2 = makeHybridMethod("ompl+nac", {{"ompl.attempts", "1"}}, c.world);
+  auto m2 = makeHybridMethod("ompl+nac", {{"ompl.attempts", "1"}});
   const Summary t = m2->solve(*c.rp.problem, b2, rng2);
   EXPECT_EQ(t.trials, 30);
   EXPECT_EQ(t.rollouts, 30);

@@ -44,7 +44,8 @@ bool pathIsClean(const CollisionWorld& world, const Eigen::MatrixXd& path, doubl
     if (world.collides(path.col(i), ws)) return false;
     if (i == 0) continue;
     const Eigen::VectorXd dq = path.col(i) - path.col(i - 1);
-    const int sub = static_cast<int>(std::ceil(omplDisplacementBound(world.leverArms(), dq) / resolution));
+    const int sub = static_cast<int>(
+        std::ceil(world.displacementBound(path.col(i - 1), path.col(i)) / resolution));
     for (int s = 1; s < sub; ++s)
       if (world.collides(path.col(i - 1) + (static_cast<double>(s) / sub) * dq, ws)) return false;
   }
@@ -76,11 +77,12 @@ TEST(OmplMethod, EveryListedPlannerFindsAPathThatRechecksCleanTenTimesFiner) {
       OmplOptions o;
       o.planner = planner;
       o.planning_time = planner == "RRTConnect" || planner == "KPIECE1" ? 2.0 : 0.6;
-      const OmplMethod m(o, c.world);
+      const OmplMethod m(o);
       const auto t0 = std::chrono::steady_clock::now();
       const OmplPlan plan = m.plan(*c.rp.problem, 7);
       EXPECT_LT(seconds(t0), o.planning_time + o.simplify_time + 1.0) << planner;
-      ASSERT_EQ(plan.status, Status::kSuccess) << planner << " from " << start << ": " << plan.message;
+      ASSERT_EQ(plan.status, Status::kSuccess)
+          << planner << " from " << start << ": " << plan.message;
       ASSERT_GE(plan.path.cols(), 2);
       EXPECT_TRUE(plan.path.col(0).isApprox(c.rp.problem->start()));
       EXPECT_TRUE(plan.path.col(plan.path.cols() - 1).isApprox(c.rp.problem->goal()));
@@ -100,7 +102,7 @@ TEST(OmplMethod, TheNominalObjectiveAndAClearanceStillGiveCleanPaths) {
     o.objective = star ? OmplObjective::kNominal : OmplObjective::kLength;
     o.clearance = star ? 0.0 : 0.01;
     o.planning_time = star ? 0.6 : 2.0;
-    const OmplMethod m(o, c.world);
+    const OmplMethod m(o);
     const OmplPlan plan = m.plan(*c.rp.problem, 4);
     ASSERT_EQ(plan.status, Status::kSuccess) << planner << ": " << plan.message;
     EXPECT_TRUE(pathIsClean(*c.world, plan.path, 0.1 * o.resolution)) << planner;
@@ -155,7 +157,7 @@ TEST(OmplMethod, ProjectedAndDirectScoringRecordOneTrialEach) {
     OmplOptions o;
     o.scoring = scoring;
     o.attempts = 1;  // one plan, one trial
-    const OmplMethod m(o, c.world);
+    const OmplMethod m(o);
     Rng rng(1);
     const Summary s = m.solve(*c.rp.problem, Budget{}, rng);
     EXPECT_EQ(s.trials, 1) << m.name();
@@ -182,7 +184,8 @@ TEST(OmplMethod, ProjectedAndDirectScoringRecordOneTrialEach) {
 }
 
 // A posture of the world that collides, found by a seeded search.
-Eigen::VectorXd collidingPosture(const CollisionWorld& world, const Problem& p, std::uint64_t seed) {
+Eigen::VectorXd collidingPosture(const CollisionWorld& world, const Problem& p,
+                                 std::uint64_t seed) {
   Rng rng(seed);
   auto ws = world.makeWorkspace();
   const JointLimits& lim = p.ds().limits();
@@ -196,63 +199,68 @@ Eigen::VectorXd collidingPosture(const CollisionWorld& world, const Problem& p, 
 }
 
 TEST(OmplMethod, StartOrGoalInCollisionFailsAtOnce) {
+  // The planner's geometry is the Problem's contact model, and a Problem with one refuses a start
+  // or goal inside an obstacle at construction, naming it: nothing is planned. (A posture that
+  // only touches passes the Problem and gets kInvalidStart / kInvalidGoal from plan().)
   const Case& c = blocked(9);
   const Eigen::VectorXd bad = collidingPosture(*c.world, *c.rp.problem, 5);
   for (bool bad_start : {true, false}) {
     ProblemSetup setup;
     setup.start_index = 9;
-    setup.contact = "none";  // the Problem itself would refuse an infeasible start
     if (bad_start) {
       setup.start_index = 0;
       setup.start = bad;
     } else {
       setup.goal = bad;
     }
-    const ResolvedProblem rp = resolveProblem(setup);
-    OmplOptions o;
-    o.planning_time = 30.0;
-    const OmplMethod m(o, c.world);
-    Rng rng(1);
     const auto t0 = std::chrono::steady_clock::now();
-    const Summary s = m.solve(*rp.problem, Budget{}, rng);
+    try {
+      (void)resolveProblem(setup);
+      ADD_FAILURE() << "no throw";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(bad_start ? "start" : "goal"), std::string::npos) << what;
+      EXPECT_NE(what.find("inside an obstacle"), std::string::npos) << what;
+    }
     EXPECT_LT(seconds(t0), 0.5);
-    EXPECT_EQ(s.status, bad_start ? Status::kInvalidStart : Status::kInvalidGoal) << s.message;
-    EXPECT_NE(s.message.find(bad_start ? "start" : "goal"), std::string::npos) << s.message;
-    EXPECT_EQ(s.rollouts, 0);
   }
 }
 
 TEST(OmplMethod, BadNamesAndOptionsListTheValidOnes) {
-  const Case& c = blocked(9);
   try {
-    makeBaselineMethod("ompl:NoSuchPlanner", {}, c.world);
+    makeBaselineMethod("ompl:NoSuchPlanner", {});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     const std::string what = e.what();
     for (const auto& p : omplListedPlanners()) EXPECT_NE(what.find(p), std::string::npos) << p;
   }
-  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect:sideways", {}, c.world), InputError);
+  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect:sideways", {}), InputError);
   try {
-    makeBaselineMethod("ompl:RRTConnect", {{"no_such_key", "1"}}, c.world);
+    makeBaselineMethod("ompl:RRTConnect", {{"no_such_key", "1"}});
     FAIL() << "no throw";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("planning_time"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"objective", "short"}}, c.world), InputError);
-  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"planning_time", "0"}}, c.world), InputError);
-  {  // without a world the name and options validate, solving is refused
-    auto bare = makeBaselineMethod("ompl:RRTConnect", {}, nullptr);
-    ASSERT_NE(bare, nullptr);
+  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"objective", "short"}}), InputError);
+  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"planning_time", "0"}}), InputError);
+  {  // the planner needs the Problem's contact model: without one, solving is refused
+    auto m = makeBaselineMethod("ompl:RRTConnect", {});
+    ASSERT_NE(m, nullptr);
+    EXPECT_TRUE(m->requirements().contact_model);
+    ProblemSetup setup;
+    setup.start_index = 9;
+    setup.contact = "none";
+    const ResolvedProblem free = resolveProblem(setup);
     Rng rng(1);
-    EXPECT_THROW(bare->solve(*c.rp.problem, Budget{}, rng), InputError);
+    EXPECT_THROW(m->solve(*free.problem, Budget{}, rng), InputError);
   }
-  EXPECT_EQ(makeBaselineMethod("nac", {}, c.world), nullptr);
+  EXPECT_EQ(makeBaselineMethod("nac", {}), nullptr);
 
-  auto m = makeBaselineMethod("ompl:KPIECE1:direct", {{"objective", "nominal"}}, c.world);
+  auto m = makeBaselineMethod("ompl:KPIECE1:direct", {{"objective", "nominal"}});
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "ompl:KPIECE1:direct");
   EXPECT_EQ(m->options().at("objective"), "nominal");
-  EXPECT_EQ(makeBaselineMethod("ompl:RRTConnect", {}, c.world)->name(), "ompl:RRTConnect:projected");
+  EXPECT_EQ(makeBaselineMethod("ompl:RRTConnect", {})->name(), "ompl:RRTConnect:projected");
   // toMap round-trips through set.
   OmplOptions a, b;
   a.planning_time = 0.25;
@@ -271,7 +279,7 @@ TEST(OmplMethod, BudgetIsRespected) {
     OmplOptions o;
     o.max_validity_checks = 50;
     o.planning_time = 5.0;
-    const OmplMethod m(o, c.world);
+    const OmplMethod m(o);
     const OmplPlan plan = m.plan(*c.rp.problem, 3);
     EXPECT_EQ(plan.status, Status::kNoSolution) << plan.message;
     EXPECT_LT(plan.validity_checks, 2000);
@@ -281,7 +289,7 @@ TEST(OmplMethod, BudgetIsRespected) {
     OmplOptions o;
     o.attempts = 10;
     o.clearance = 0.0;
-    const OmplMethod m(o, c.world);
+    const OmplMethod m(o);
     Budget b;
     b.max_trials = 2;
     b.stop_at_success = false;
@@ -294,7 +302,7 @@ TEST(OmplMethod, BudgetIsRespected) {
     OmplOptions o;
     o.planner = "RRTstar";
     o.planning_time = 10.0;
-    const OmplMethod m(o, c.world);
+    const OmplMethod m(o);
     Budget b;
     b.max_wall_time_s = 0.3;
     Rng rng(2);
@@ -308,7 +316,7 @@ TEST(OmplMethod, BudgetIsRespected) {
 TEST(OmplMethod, SameSeedSameResult) {
   const Case& c = blocked(12);
   OmplOptions o;
-  const OmplMethod m(o, c.world);
+  const OmplMethod m(o);
   Rng r1(11), r2(11);
   const Summary a = m.solve(*c.rp.problem, Budget{}, r1);
   const Summary b = m.solve(*c.rp.problem, Budget{}, r2);
@@ -324,7 +332,7 @@ TEST(OmplMethod, SameSeedSameResult) {
 TEST(OmplMethod, ParallelRunsMatchSequentialOnes) {
   const Case& c = blocked(9);
   OmplOptions o;
-  const OmplMethod m(o, c.world);  // RRTConnect: stops at its first path, so seeded runs repeat
+  const OmplMethod m(o);  // RRTConnect: stops at its first path, so seeded runs repeat
   auto run = [&](std::uint64_t seed) {
     Rng rng(seed);
     return m.solve(*c.rp.problem, Budget{}, rng);
@@ -343,6 +351,38 @@ TEST(OmplMethod, ParallelRunsMatchSequentialOnes) {
   EXPECT_EQ(b.properties.at("path_length"), pb.properties.at("path_length"));
   EXPECT_EQ(a.final_params, pa.final_params);
   EXPECT_EQ(b.final_params, pb.final_params);
+}
+
+}  // namespace
+}  // namespace imitate
+
+namespace imitate {
+namespace {
+
+// Direct scoring is the Problem's own path score: the summary's rollout equals
+// Problem::evaluatePath of the time-parameterised plan, field by field.
+TEST(OmplMethod, DirectScoringIsTheProblemsPathScore) {
+  const Case& c = blocked(12);
+  const Problem& p = *c.rp.problem;
+  OmplOptions o;
+  o.scoring = OmplScoring::kDirect;
+  o.attempts = 1;
+  const OmplMethod m(o);
+  Rng rng(4);
+  const Summary s = m.solve(p, Budget{}, rng);
+  ASSERT_TRUE(s.final_rollout);
+  Rng again(4);
+  const unsigned seed = static_cast<unsigned>(again.next() & 0xffffffffu);
+  const OmplPlan plan = m.plan(p, seed);
+  ASSERT_EQ(plan.status, Status::kSuccess) << plan.message;
+  const Trajectory traj = OmplMethod::timeParameterise(p, plan.path);
+  auto ws = p.makeWorkspace();
+  const Rollout& r = p.evaluatePath(traj.q, *ws);
+  EXPECT_EQ(s.final_rollout->traj.q, r.traj.q);
+  EXPECT_EQ(s.final_rollout->reward.total, r.reward.total);
+  EXPECT_EQ(s.final_rollout->final_distance, r.final_distance);
+  EXPECT_EQ(s.final_rollout->success, r.success);
+  EXPECT_EQ(s.success(), r.success);
 }
 
 }  // namespace

@@ -461,3 +461,56 @@ TEST(SceneContactTest, OptionsAndThreadsDoNotChangeRollouts) {
 
 }  // namespace
 }  // namespace imitate
+
+namespace imitate {
+namespace {
+
+// The posture and motion queries planners and constraint methods use answer exactly as the
+// world does, and the lever-arm bound is the matrix formula of CollisionWorld::leverArms.
+TEST(SceneContactModel, PostureAndMotionQueriesAgreeWithTheWorld) {
+  const Scene scene = Scene::paperDefault();
+  const auto world = std::make_shared<const CollisionWorld>(scene);
+  const SceneContactModel model(world);
+  auto ws = model.makeWorkspace();
+  auto cw = world->makeWorkspace();
+  ASSERT_EQ(model.linkCount(), world->linkCount());
+  Rng rng(11);
+  const JointLimits& lim = scene.arm.limits();
+  Eigen::VectorXd a(model.linkCount()), b(model.linkCount());
+  int colliding = 0;
+  for (int trial = 0; trial < 1000; ++trial) {
+    Eigen::VectorXd q(4), r(4);
+    for (int j = 0; j < 4; ++j) {
+      q[j] = lim.lower[j] + rng.uniform() * (lim.upper[j] - lim.lower[j]);
+      r[j] = lim.lower[j] + rng.uniform() * (lim.upper[j] - lim.lower[j]);
+    }
+    const bool hit = model.collides(*ws, q);
+    EXPECT_EQ(hit, world->collides(q, cw)) << trial;
+    colliding += hit;
+    model.linkClearances(*ws, q, 0.05, true, a);
+    world->linkClearances(q, cw, 0.05, true, b);
+    EXPECT_EQ(a, b) << trial;
+    const double expected = (world->leverArms() * (r - q).cwiseAbs()).maxCoeff();
+    EXPECT_NEAR(model.displacementBound(q, r), expected, 1e-12 * (1.0 + expected)) << trial;
+    EXPECT_EQ(model.displacementBound(q, r), model.displacementBound(r, q)) << trial;
+  }
+  EXPECT_GT(colliding, 5);  // about 1.3% of the joint range collides
+  EXPECT_LT(colliding, 990);
+}
+
+TEST(SceneContactModel, MotionFreeCatchesTheThinPlateASweepWouldTunnel) {
+  const TunnelCase t = tunnelCase();
+  const SceneContactModel model(t.world);
+  auto ws = model.makeWorkspace();
+  Eigen::VectorXd scratch(4);
+  ASSERT_FALSE(model.collides(*ws, t.q0));
+  ASSERT_FALSE(model.collides(*ws, t.q1));
+  EXPECT_FALSE(model.motionFree(*ws, t.q0, t.q1, 0.005, scratch));
+  // Away from the plate (the reverse elbow move) the motion is free.
+  Eigen::VectorXd q2 = t.q0;
+  q2[3] += 0.03 / 0.171;
+  EXPECT_TRUE(model.motionFree(*ws, t.q0, q2, 0.005, scratch));
+}
+
+}  // namespace
+}  // namespace imitate

@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "imitate/core/error.hpp"
+
 #include <cmath>
 #include <memory>
 
@@ -32,8 +34,8 @@ Eigen::MatrixXd referenceRollout(const DsOptions& o, double T, const Eigen::Matr
     const double g = s * s;
     Eigen::VectorXd cmd(n);
     for (int i = 0; i < n; ++i) {
-      const double acc = o.alpha * (-vel[i] + o.beta * (goal[i] - q(i, k)));      // eq. 8
-      const double v_ds = vel[i] + o.dt * acc;                                    // eq. 9
+      const double acc = o.alpha * (-vel[i] + o.beta * (goal[i] - q(i, k)));  // eq. 8
+      const double v_ds = vel[i] + o.dt * acc;                                // eq. 9
       // eq. 10; the profile-only ablation commands the profile until T, then nothing.
       cmd[i] = o.mode == DsMode::kModulated ? (1 - g) * v_ds + g * profile(i, k)
                                             : (t < T ? profile(i, k) : 0.0);
@@ -166,7 +168,8 @@ TEST(ModulatedDs, ProfileOnlyIntegratesTheProfile) {
   Eigen::Vector3d q = start;
   // The profile until T = 2 s, then no motion (GMR beyond T only extrapolates).
   for (int k = 0; k < ds.steps(); ++k) {
-    const Eigen::Vector3d cmd = k * o.dt < 2.0 ? Eigen::Vector3d(profile.col(k)) : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d cmd =
+        k * o.dt < 2.0 ? Eigen::Vector3d(profile.col(k)) : Eigen::Vector3d::Zero();
     q += o.dt * cmd;
     ASSERT_NEAR((ws.traj.q.col(k + 1) - q).norm(), 0.0, 1e-12) << k;
     ASSERT_NEAR((ws.traj.dq.col(k + 1) - cmd).norm(), 0.0, 1e-10) << k;
@@ -240,6 +243,19 @@ class WallContact : public ContactModel {
     return wall_ - q[0];
   }
   bool blocks() const override { return blocking_; }
+  int linkCount() const override { return 1; }
+  void linkClearances(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q, double,
+                      bool, Eigen::Ref<Eigen::VectorXd> out) const override {
+    out[0] = clearance(ws, q);
+  }
+  bool collides(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q) const override {
+    return clearance(ws, q) <= 0.0;
+  }
+  // The "arm" is the point q itself.
+  double displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
+                           const Eigen::Ref<const Eigen::VectorXd>& to) const override {
+    return (to - from).norm();
+  }
   mutable int calls = 0;
 
  private:
@@ -283,6 +299,73 @@ TEST(ModulatedDs, BlockingContactStopsTheArmForGood) {
   EXPECT_EQ(free.first_contact_step, -1);
   EXPECT_GT(ws.traj.q(0, ds.steps()), 0.9);
   EXPECT_THROW(ds.run(zero, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 1), ws, &wall, nullptr),
+               std::invalid_argument);
+}
+
+TEST(ModulatedDs, ReplayWithoutContactReproducesTheRunExactly) {
+  // A run's own postures, replayed, give back the same postures and velocities bit for bit: the
+  // path scorer and the DS share one scoring of a trajectory.
+  DsOptions o;
+  const ModulatedDs ds(o, JointLimits::unbounded(2), 1.0);
+  DsWorkspace ws(2, ds.steps()), again(2, ds.steps());
+  Eigen::MatrixXd profile(2, ds.steps());
+  for (int k = 0; k < ds.steps(); ++k) profile.col(k) << std::sin(0.1 * k), 0.5;
+  ds.run(profile, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, -1), ws);
+  const DsRunStats stats = ds.replay(ws.traj.q, again);
+  EXPECT_FALSE(stats.contact);
+  EXPECT_EQ(again.traj.q, ws.traj.q);
+  EXPECT_EQ(again.traj.t, ws.traj.t);
+  for (int k = 1; k <= ds.steps(); ++k)
+    EXPECT_NEAR((again.traj.dq.col(k) - ws.traj.dq.col(k)).norm(), 0.0, 1e-12) << k;
+}
+
+TEST(ModulatedDs, ReplayStopsABlockedPathAtTheWallForGood) {
+  DsOptions o;
+  o.dt = 0.01;
+  const ModulatedDs ds(o, JointLimits::unbounded(2), 1.0);
+  const WallContact wall(0.4, true);
+  auto cws = wall.makeWorkspace();
+  DsWorkspace ws(2, ds.steps());
+  // A straight line from 0 to 1 in q0 over the horizon: it crosses the wall at 0.4.
+  Eigen::MatrixXd path(2, ds.steps() + 1);
+  for (int k = 0; k <= ds.steps(); ++k)
+    path.col(k) << static_cast<double>(k) / ds.steps(), 0.25 * k / ds.steps();
+  const DsRunStats stats = ds.replay(path, ws, &wall, cws.get());
+  ASSERT_TRUE(stats.contact);
+  EXPECT_EQ(stats.contact_steps, 1);
+  int first_beyond = 0;  // the first posture of the path beyond the wall
+  while (path(0, first_beyond) <= 0.4) ++first_beyond;
+  EXPECT_EQ(stats.first_contact_step, first_beyond - 1);
+  const int touch = stats.first_contact_step + 1;
+  for (int k = 0; k < touch; ++k) EXPECT_EQ(ws.traj.q.col(k), path.col(k)) << k;
+  EXPECT_NEAR(ws.traj.q(0, touch), 0.4, 1e-12);
+  for (int k = touch; k <= ds.steps(); ++k) ASSERT_EQ(ws.traj.q.col(k), ws.traj.q.col(touch)) << k;
+  // Penalty: the path is taken as given, and the depth is summed.
+  const WallContact soft(0.4, false);
+  auto sws = soft.makeWorkspace();
+  const DsRunStats pass = ds.replay(path, ws, &soft, sws.get());
+  EXPECT_EQ(ws.traj.q, path);
+  EXPECT_EQ(pass.contact_steps, ds.steps() - first_beyond + 1);
+  EXPECT_GT(pass.penetration_sum, 0.0);
+  // Bad input.
+  Eigen::MatrixXd bad = path;
+  bad(1, 7) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(ds.replay(bad, ws), InputError);
+  EXPECT_THROW(ds.replay(path.leftCols(ds.steps()), ws), std::invalid_argument);
+}
+
+TEST(ContactModel, MotionFreeChecksPosturesAtTheResolution) {
+  const WallContact wall(0.4, true);
+  auto cws = wall.makeWorkspace();
+  Eigen::Vector2d scratch;
+  EXPECT_TRUE(
+      wall.motionFree(*cws, Eigen::Vector2d(0, 0), Eigen::Vector2d(0.39, 3), 0.01, scratch));
+  EXPECT_FALSE(
+      wall.motionFree(*cws, Eigen::Vector2d(0, 0), Eigen::Vector2d(0.41, 0), 0.01, scratch));
+  // A motion that pokes through the wall and back is caught when the resolution is fine enough.
+  EXPECT_FALSE(
+      wall.motionFree(*cws, Eigen::Vector2d(0.35, 0), Eigen::Vector2d(0.45, 0), 0.02, scratch));
+  EXPECT_THROW(wall.motionFree(*cws, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), 0.0, scratch),
                std::invalid_argument);
 }
 

@@ -45,8 +45,12 @@ struct NacOptions {
 
 class NacMethod : public Method {
  public:
-  explicit NacMethod(NacOptions options = {}, std::string name = "nac");
+  /// `ds_mode` kProfileOnly is the journal's ablation "RL without the DS" (registry name
+  /// nac-no-ds): its Problem must command the profile directly (requirements()).
+  explicit NacMethod(NacOptions options = {}, std::string name = "nac",
+                     DsMode ds_mode = DsMode::kModulated);
   std::string name() const override { return name_; }
+  ProblemRequirements requirements() const override;
   std::map<std::string, std::string> options() const override { return options_.toMap(); }
   Summary solve(const Problem& problem, const Budget& budget, Rng& rng) const override;
   /// As solve, from `initial` parameters instead of the model's own (for hybrids).
@@ -56,6 +60,7 @@ class NacMethod : public Method {
  private:
   NacOptions options_;
   std::string name_;
+  DsMode ds_mode_;
 };
 
 }  // namespace imitate

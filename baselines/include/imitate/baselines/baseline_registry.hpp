@@ -12,8 +12,6 @@
 
 namespace imitate {
 
-class CollisionWorld;
-
 /// The baseline names: "nlopt:<ALGORITHM>" for the listed NLopt algorithms
 /// (nloptListedAlgorithms()), then "ipopt", then "ompl:<Planner>:projected" and
 /// "ompl:<Planner>:direct" for the listed OMPL planners (omplListedPlanners()). Every other NLopt
@@ -22,13 +20,10 @@ class CollisionWorld;
 std::vector<std::string> baselineMethodNames();
 
 /// Builds the baseline `name` with `options` (the --set pairs). Returns nullptr when `name` is not
-/// a baseline ("nlopt:" or "ompl:" prefix, or "ipopt"); throws InputError for an unknown NLopt algorithm
-/// (listing the valid ones), an unknown option key (listing the valid keys) or a bad value.
-/// `world` (may be null) measures Ipopt's ghost clearances (see ipopt_method.hpp); the OMPL
-/// methods need it to solve (their validity checker's world): built without one they validate
-/// the name and options only, and solve() throws InputError.
+/// a baseline ("nlopt:" or "ompl:" prefix, or "ipopt"); throws InputError for an unknown NLopt
+/// algorithm (listing the valid ones), an unknown option key (listing the valid keys) or a bad
+/// value. A method gets all it needs from the Problem it solves (Method::requirements()).
 std::unique_ptr<Method> makeBaselineMethod(const std::string& name,
-                                           const std::map<std::string, std::string>& options,
-                                           std::shared_ptr<const CollisionWorld> world);
+                                           const std::map<std::string, std::string>& options);
 
 }  // namespace imitate

@@ -9,9 +9,8 @@
 // The M segments split steps 1..N into consecutive runs (segment i ends at step
 // round_down(i N / M)); g_i is the smallest signed clearance (negative: penetration depth) of the
 // ghost postures of segment i, so a thin obstacle cannot slip between samples, or with
-// `segment_min` false the clearance of the segment's last posture only. Clearances come from a
-// CollisionWorld when one is given, else from the problem's own contact model (its clearance()),
-// else there are none (M = 0).
+// `segment_min` false the clearance of the segment's last posture only. Clearances come from the
+// problem's own contact model (ContactModel::linkClearances); without one there are none (M = 0).
 //
 // Immutable and thread-safe given one Workspace per thread.
 #pragma once
@@ -23,7 +22,6 @@
 #include <string>
 #include <utility>
 
-#include "imitate/collision/collision_world.hpp"
 #include "imitate/core/problem.hpp"
 
 namespace imitate {
@@ -31,8 +29,8 @@ namespace imitate {
 struct GhostProgrammeOptions {
   int constraint_points = 20;  ///< M, clearance constraints (at most N)
   bool segment_min = true;     ///< g_i: min over the segment (true) or its last posture
-  /// Clearances above this need not be exact [m] (CollisionWorld::linkClearances' horizon: a far
-  /// posture costs bounding volumes only); inf: always exact. Unused with the contact model.
+  /// Clearances above this need not be exact [m] (ContactModel::linkClearances' horizon: a far
+  /// posture costs bounding volumes only); inf: always exact.
   double clearance_horizon = 0.1;
   /// finalBound() = (1 - final_margin) * success_epsilon, in [0, 1).
   double final_margin = 0.2;
@@ -41,18 +39,16 @@ struct GhostProgrammeOptions {
 
 class GhostProgramme {
  public:
-  /// Per-thread scratch: a workspace of the ghost problem and of the clearance source.
+  /// Per-thread scratch: a workspace of the ghost problem and of the contact model.
   struct Workspace {
     std::unique_ptr<ProblemWorkspace> problem;
-    std::optional<CollisionWorkspace> world;
     std::unique_ptr<ContactWorkspace> contact;
     Eigen::VectorXd links;  ///< per-link clearances [m]
   };
 
-  /// `world` may be null (see the header comment). `problem` (its contact model) and `world` must
-  /// outlive the programme. Throws std::invalid_argument for invalid options.
-  GhostProgramme(const Problem& problem, const CollisionWorld* world,
-                 const GhostProgrammeOptions& options = {});
+  /// `problem` (its contact model) must outlive the programme. Throws std::invalid_argument for
+  /// invalid options.
+  explicit GhostProgramme(const Problem& problem, const GhostProgrammeOptions& options = {});
 
   int parameterCount() const { return ghost_.parameterCount(); }
   /// 1 + M.
@@ -70,12 +66,12 @@ class GhostProgramme {
   /// f and g (dim constraints()) at mu (dim K n). The rollout stays in ws.problem->rollout.
   void evaluate(const Eigen::Ref<const Eigen::VectorXd>& mu, Workspace& ws, double& f,
                 Eigen::Ref<Eigen::VectorXd> g) const;
-  /// Signed clearance of posture q (dim n, rad) [m] from the clearance source (+inf without one).
+  /// Signed clearance of posture q (dim n, rad) [m] from the contact model (+inf without one):
+  /// exact below clearance_horizon, a lower bound above it.
   double clearance(const Eigen::Ref<const Eigen::VectorXd>& q, Workspace& ws) const;
 
  private:
   Problem ghost_;
-  const CollisionWorld* world_;
   const ContactModel* contact_;
   GhostProgrammeOptions options_;
   int segments_ = 0;

@@ -8,9 +8,8 @@
 //
 // evaluated on a *ghost* rollout (no contact: the arm passes through obstacles, so every
 // quantity is a continuous function of mu): the GhostProgramme of ghost_programme.hpp, whose M
-// clearance constraints are segment minima of the signed clearance, measured with the
-// CollisionWorld given to the constructor, else with the problem's own contact model, else
-// omitted.
+// clearance constraints are segment minima of the signed clearance, measured with the problem's
+// own contact model (omitted without one).
 //
 // Gradients: forward finite differences of the ghost rollout (K n rollouts per gradient, one set
 // shared by the objective gradient and the constraint Jacobian), optionally spread over
@@ -42,7 +41,6 @@
 
 namespace imitate {
 
-class CollisionWorld;
 struct GhostProgrammeOptions;
 
 struct IpoptOptions {
@@ -75,10 +73,8 @@ struct IpoptOptions {
 
 class IpoptMethod : public Method {
  public:
-  /// `world` measures the ghost clearances (may be null: see the header comment). Throws
-  /// InputError for invalid options.
-  explicit IpoptMethod(IpoptOptions options = {},
-                       std::shared_ptr<const CollisionWorld> world = nullptr);
+  /// Throws InputError for invalid options.
+  explicit IpoptMethod(IpoptOptions options = {});
   std::string name() const override { return "ipopt"; }
   std::map<std::string, std::string> options() const override { return options_.toMap(); }
   /// Summary::properties: "ipopt_status" (ApplicationReturnStatus), "forced_stop",
@@ -90,7 +86,6 @@ class IpoptMethod : public Method {
 
  private:
   IpoptOptions options_;
-  std::shared_ptr<const CollisionWorld> world_;
 };
 
 /// Maps Ipopt's ApplicationReturnStatus (as int) and the reason a callback stopped it onto the

@@ -5,8 +5,8 @@
 //  - direct:    the path is time-parameterised to the demonstrated duration T with a bell-shaped
 //               (minimum-jerk) speed profile along its joint-space arc length (the goal is held
 //               after T); the postures at the N + 1 control times give the velocities by
-//               differences, the reward is computeReward() against Problem::firstProfile(), and
-//               the trajectory is re-checked against the world at resolution / 10. One trial.
+//               differences, and Problem::evaluatePath() scores that joint path: the same sweep
+//               checks, contact model, reward and success rule as every rollout. One trial.
 //  - projected: (the default) the velocity means are fitted by least squares so that the GMR
 //               profile follows the direct velocities (projectVelocitiesToMeans), and the normal DS
 //               rollout Problem::evaluate() of those means is the trial: success is judged exactly
@@ -18,10 +18,12 @@
 // clearance fades in away from the endpoints (the start and the goal themselves need only be
 // collision-free). The motion validator subdivides a straight
 // joint-space move so that no arm point moves more than `resolution` between two checked
-// postures (lever-arm bound, CollisionWorld::leverArms), so every posture in between lies within
-// resolution / 2 of a checked one, whose clearance covers it: an accepted motion is provably
+// postures (lever-arm bound, ContactModel::displacementBound), so every posture in between lies
+// within resolution / 2 of a checked one, whose clearance covers it: an accepted motion is provably
 // collision-free (up to the start and goal segments, which are checked at the same resolution).
-// Validity checks are thread-safe (a mutex-protected pool of CollisionWorkspaces) and counted.
+// Validity checks are thread-safe (a mutex-protected pool of contact workspaces) and counted.
+// Every query goes to the Problem's own contact model (ContactModel's posture and motion
+// queries), so the planner sees exactly the geometry the rollouts see.
 //
 // Budget: planning stops at `planning_time` seconds, at `max_validity_checks` checks (0: no cap),
 // at the Budget's wall-time cap or on Budget::cancel; rollouts and trials go through TrialBook.
@@ -48,8 +50,6 @@
 
 namespace imitate {
 
-class CollisionWorld;
-
 enum class OmplScoring { kDirect, kProjected };
 enum class OmplObjective {
   kLength,   ///< joint-space path length
@@ -57,21 +57,21 @@ enum class OmplObjective {
 };
 
 struct OmplOptions {
-  std::string planner = "RRTConnect";  ///< one of omplPlannerNames() (part of the name)
+  std::string planner = "RRTConnect";             ///< one of omplPlannerNames() (part of the name)
   OmplScoring scoring = OmplScoring::kProjected;  ///< part of the name
   OmplObjective objective = OmplObjective::kLength;
-  double planning_time = 1.0;     ///< per attempt [s]
-  long max_validity_checks = 0;   ///< per attempt; 0: no cap
-  double resolution = 0.005;      ///< largest arm-point motion between checked postures [m]
-  double clearance = 0.0;         ///< extra clearance planned postures keep (see above) [m]
-  bool simplify = true;           ///< OMPL's PathSimplifier after planning
-  double simplify_time = 0.25;    ///< its time cap [s]
-  double nominal_weight = 1.0;    ///< w of the nominal objective [1/rad]
-  double range = 0.0;             ///< the planner's "range" parameter where it has one; 0: OMPL's
+  double planning_time = 1.0;    ///< per attempt [s]
+  long max_validity_checks = 0;  ///< per attempt; 0: no cap
+  double resolution = 0.005;     ///< largest arm-point motion between checked postures [m]
+  double clearance = 0.0;        ///< extra clearance planned postures keep (see above) [m]
+  bool simplify = true;          ///< OMPL's PathSimplifier after planning
+  double simplify_time = 0.25;   ///< its time cap [s]
+  double nominal_weight = 1.0;   ///< w of the nominal objective [1/rad]
+  double range = 0.0;            ///< the planner's "range" parameter where it has one; 0: OMPL's
   /// Plan-and-score attempts while the budget allows (5: RRTConnect projected at start 3 goes
   /// from 4/12 to 12/12 successes, 2 rollouts median).
   int attempts = 5;
-  bool verbose = false;           ///< OMPL's own console output
+  bool verbose = false;  ///< OMPL's own console output
 
   bool isValid(std::string* error) const;
   /// Sets a field from text by its key (the keys of toMap()); throws InputError listing the valid
@@ -84,19 +84,19 @@ struct OmplOptions {
 struct OmplPlan {
   Status status = Status::kNoSolution;  ///< kSuccess when `path` is an exact solution
   std::string message;
-  Eigen::MatrixXd path;         ///< n x m waypoints, start first, goal last (empty: none)
-  double planning_time_s = 0.0; ///< wall time of planning and simplification
-  long validity_checks = 0;     ///< posture checks made (states and motion sub-postures)
-  unsigned seed = 0;            ///< the ompl::RNG seed used
-  double path_length = 0.0;     ///< joint-space arc length [rad]
+  Eigen::MatrixXd path;          ///< n x m waypoints, start first, goal last (empty: none)
+  double planning_time_s = 0.0;  ///< wall time of planning and simplification
+  long validity_checks = 0;      ///< posture checks made (states and motion sub-postures)
+  unsigned seed = 0;             ///< the ompl::RNG seed used
+  double path_length = 0.0;      ///< joint-space arc length [rad]
 };
 
 class OmplMethod : public Method {
  public:
-  /// `world` is the validity checker's collision world; without one (null) the method can be
-  /// built and named (registry validation) but solve() and plan() throw InputError. Throws
-  /// InputError for an unknown planner (listing the valid ones) or invalid options.
-  OmplMethod(OmplOptions options, std::shared_ptr<const CollisionWorld> world);
+  /// Throws InputError for an unknown planner (listing the valid ones) or invalid options.
+  /// solve() and plan() need a Problem with a contact model (requirements()): without one they
+  /// throw InputError.
+  explicit OmplMethod(OmplOptions options);
   /// "ompl:<Planner>:direct" or "ompl:<Planner>:projected".
   std::string name() const override;
   std::map<std::string, std::string> options() const override { return options_.toMap(); }
@@ -105,6 +105,12 @@ class OmplMethod : public Method {
   /// kTimeLimit, kCancelled. Summary::properties: "ompl_seed", "planning_time_s",
   /// "validity_checks", "path_found", "path_waypoints", "path_length", "attempts".
   Summary solve(const Problem& problem, const Budget& budget, Rng& rng) const override;
+  /// The validity checker is the Problem's contact model.
+  ProblemRequirements requirements() const override {
+    ProblemRequirements r;
+    r.contact_model = true;
+    return r;
+  }
   const OmplOptions& omplOptions() const { return options_; }
 
   /// One planning attempt with ompl::RNG seed `seed` (0 is replaced by 1), within
@@ -119,14 +125,9 @@ class OmplMethod : public Method {
   /// sampled at the N + 1 control times (goal held after T): t, q and dq (by differences,
   /// column 0 zero).
   static Trajectory timeParameterise(const Problem& problem, const Eigen::MatrixXd& path);
-  /// The direct rollout of a trajectory: reward, final distance, clearance, collision checked in
-  /// `world` with at most `resolution` of arm-point motion between checked postures.
-  static Rollout directRollout(const Problem& problem, const CollisionWorld& world,
-                               const Trajectory& traj, double resolution);
 
  private:
   OmplOptions options_;
-  std::shared_ptr<const CollisionWorld> world_;
 };
 
 /// The planners "ompl:<Planner>" accepts: RRTConnect, RRTstar, InformedRRTstar, PRMstar,
@@ -141,9 +142,5 @@ bool isOmplPlanner(const std::string& name);
 /// InputError for an unknown planner (listing the valid ones) or scoring mode. Returns false when
 /// `name` does not start with "ompl:".
 bool parseOmplMethodName(const std::string& name, OmplOptions& options);
-
-/// Largest arm-point displacement bound of the joint move dq: max_i sum_j lever(i, j) |dq_j| [m].
-double omplDisplacementBound(const Eigen::MatrixXd& lever_arms,
-                             const Eigen::Ref<const Eigen::VectorXd>& dq);
 
 }  // namespace imitate

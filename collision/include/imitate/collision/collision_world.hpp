@@ -123,6 +123,10 @@ class CollisionWorld {
   /// joint j's axis [m] (0 when joint j does not move link i). A joint-space straight move dq
   /// (rad) therefore moves every point of link i's capsule by at most sum_j L(i, j) |dq_j|.
   const Eigen::MatrixXd& leverArms() const;
+  /// Upper bound on the displacement of any arm point for the joint-space straight move from
+  /// `from` to `to` (dim n, rad): max_i sum_j L(i, j) |to_j - from_j| [m].
+  double displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
+                           const Eigen::Ref<const Eigen::VectorXd>& to) const;
 
   CollisionWorkspace makeWorkspace() const { return CollisionWorkspace(*this); }
 

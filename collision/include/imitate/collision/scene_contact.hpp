@@ -89,6 +89,17 @@ class SceneContactModel : public ContactModel {
   /// Exact signed distance of posture q (dim n, rad) to the nearest obstacle [m].
   double clearance(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q) const override;
   bool blocks() const override { return options_.mode == ContactMode::kBlock; }
+  /// The world's links.
+  int linkCount() const override;
+  /// CollisionWorld::linkClearances with this model's query switches (cull, closed_form).
+  void linkClearances(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q,
+                      double horizon, bool penetration_depth,
+                      Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// CollisionWorld::collides with this model's query switches.
+  bool collides(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& q) const override;
+  /// The lever-arm bound, CollisionWorld::displacementBound.
+  double displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
+                           const Eigen::Ref<const Eigen::VectorXd>& to) const override;
 
   const CollisionWorld& world() const { return *world_; }
   const ContactOptions& options() const { return options_; }

@@ -16,25 +16,25 @@ namespace imitate {
 
 /// Outcome of a solve. Solver codes (NLopt, Ipopt, OMPL) map onto these.
 enum class Status {
-  kSuccess,           ///< a rollout met the success criterion
-  kBudgetExhausted,   ///< the trial or rollout budget ran out first
-  kTimeLimit,         ///< the wall-time cap ran out first
-  kConverged,         ///< the method converged (its own tolerances) without success
-  kInvalidStart,      ///< the start is infeasible (e.g. in collision)
-  kInvalidGoal,       ///< the goal is infeasible
-  kNoSolution,        ///< the method found nothing usable (e.g. a planner found no path)
-  kFailure,           ///< the method failed (a solver error, a numerical failure)
-  kCancelled,         ///< stopped from outside (Budget::cancel), e.g. on SIGINT
+  kSuccess,          ///< a rollout met the success criterion
+  kBudgetExhausted,  ///< the trial or rollout budget ran out first
+  kTimeLimit,        ///< the wall-time cap ran out first
+  kConverged,        ///< the method converged (its own tolerances) without success
+  kInvalidStart,     ///< the start is infeasible (e.g. in collision)
+  kInvalidGoal,      ///< the goal is infeasible
+  kNoSolution,       ///< the method found nothing usable (e.g. a planner found no path)
+  kFailure,          ///< the method failed (a solver error, a numerical failure)
+  kCancelled,        ///< stopped from outside (Budget::cancel), e.g. on SIGINT
 };
 const char* toString(Status s);
 
 /// What a run may spend. A trial is one rollout a method proposes as a candidate; rollouts also
 /// count those spent on finite differences or line searches. Both caps are enforced exactly.
 struct Budget {
-  long max_trials = 10000;        ///< the paper's cap
-  long max_rollouts = 0;          ///< 0: the same as max_trials
-  double max_wall_time_s = 0.0;   ///< 0: no wall-time cap [s]
-  bool stop_at_success = true;    ///< stop at the first successful rollout, as in the paper
+  long max_trials = 10000;       ///< the paper's cap
+  long max_rollouts = 0;         ///< 0: the same as max_trials
+  double max_wall_time_s = 0.0;  ///< 0: no wall-time cap [s]
+  bool stop_at_success = true;   ///< stop at the first successful rollout, as in the paper
   /// When set and true, the run stops before its next rollout with Status::kCancelled.
   const std::atomic<bool>* cancel = nullptr;
   long rolloutCap() const { return max_rollouts > 0 ? max_rollouts : max_trials; }
@@ -43,7 +43,7 @@ struct Budget {
 
 /// One trial's record (for --log and the reward history).
 struct TrialRecord {
-  long trial = 0;               ///< 1-based
+  long trial = 0;  ///< 1-based
   double reward = 0.0;
   double final_distance = 0.0;  ///< [rad]
   bool collided = false;
@@ -57,13 +57,13 @@ struct Summary {
   long trials = 0;
   long rollouts = 0;
   double wall_time_s = 0.0;
-  long first_success_trial = -1;      ///< 1-based, -1 if never
-  long first_success_rollout = -1;    ///< rollouts spent up to and including it, -1 if never
-  Eigen::VectorXd best_params;        ///< parameters of the best trial (success first)
+  long first_success_trial = -1;    ///< 1-based, -1 if never
+  long first_success_rollout = -1;  ///< rollouts spent up to and including it, -1 if never
+  Eigen::VectorXd best_params;      ///< parameters of the best trial (success first)
   double best_reward = -std::numeric_limits<double>::infinity();
-  Eigen::VectorXd final_params;       ///< the method's parameters when it stopped
-  std::vector<TrialRecord> history;   ///< every trial
-  std::optional<Rollout> final_rollout;  ///< the successful rollout, or the best one
+  Eigen::VectorXd final_params;              ///< the method's parameters when it stopped
+  std::vector<TrialRecord> history;          ///< every trial
+  std::optional<Rollout> final_rollout;      ///< the successful rollout, or the best one
   std::map<std::string, double> properties;  ///< method-specific key figures
 
   bool success() const { return status == Status::kSuccess; }
@@ -97,6 +97,22 @@ class TrialBook {
   bool have_success_ = false;
 };
 
+/// What a method needs of the Problem it solves. The harness and the CLI build the Problem to
+/// match (apply()), and refuse a Problem that lacks what the method needs (check()), so no caller
+/// needs to know a method by its name.
+struct ProblemRequirements {
+  /// The DS mode the method's rollouts need; unset: whatever the Problem's options say (e.g.
+  /// DsMode::kProfileOnly for the "RL without the DS" ablation).
+  std::optional<DsMode> ds_mode;
+  /// The method queries the Problem's contact model itself (validity checks, clearances).
+  bool contact_model = false;
+  /// Sets what the method needs in `options`.
+  void apply(ProblemOptions& options) const;
+  /// Throws InputError naming `method` when `problem` lacks a contact model it needs or runs
+  /// another DS mode than it needs.
+  void check(const Problem& problem, const std::string& method) const;
+};
+
 class Method {
  public:
   virtual ~Method() = default;
@@ -106,6 +122,8 @@ class Method {
   virtual std::map<std::string, std::string> options() const = 0;
   /// Runs on `problem` within `budget`, drawing all randomness from `rng`.
   virtual Summary solve(const Problem& problem, const Budget& budget, Rng& rng) const = 0;
+  /// What the method needs of the Problem; the default: nothing beyond evaluate().
+  virtual ProblemRequirements requirements() const { return {}; }
 };
 
 }  // namespace imitate

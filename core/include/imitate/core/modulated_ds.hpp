@@ -24,10 +24,10 @@ enum class DsMode {
 };
 
 struct DsOptions {
-  double dt = 0.02;           ///< control step [s]
-  double settle_time = 1.0;   ///< horizon beyond T [s]; steps = round((T + settle_time) / dt)
-  double alpha = 8.0;         ///< damping gain [1/s] (alpha dt <= 1)
-  double beta = 2.0;          ///< stiffness gain [1/s]; beta = alpha / 4 is critical damping
+  double dt = 0.02;          ///< control step [s]
+  double settle_time = 1.0;  ///< horizon beyond T [s]; steps = round((T + settle_time) / dt)
+  double alpha = 8.0;        ///< damping gain [1/s] (alpha dt <= 1)
+  double beta = 2.0;         ///< stiffness gain [1/s]; beta = alpha / 4 is critical damping
   DsMode mode = DsMode::kModulated;
   /// With a blocking contact model, the arm stays where the first contact stopped it for the
   /// rest of the rollout: the obstacle stops the arm, and the reward's final-distance term is
@@ -48,10 +48,10 @@ struct Trajectory {
 
 /// What contact did during a run.
 struct DsRunStats {
-  bool contact = false;            ///< any step touched an obstacle
-  int contact_steps = 0;           ///< steps that touched
-  int first_contact_step = -1;     ///< index of the first touching step, -1 if none
-  double penetration_sum = 0.0;    ///< sum over steps of the penetration depth [m]
+  bool contact = false;          ///< any step touched an obstacle
+  int contact_steps = 0;         ///< steps that touched
+  int first_contact_step = -1;   ///< index of the first touching step, -1 if none
+  double penetration_sum = 0.0;  ///< sum over steps of the penetration depth [m]
   double min_clearance = std::numeric_limits<double>::infinity();  ///< [m]
 };
 
@@ -84,7 +84,17 @@ class ModulatedDs {
   DsRunStats run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
                  const Eigen::Ref<const Eigen::VectorXd>& start,
                  const Eigen::Ref<const Eigen::VectorXd>& goal, DsWorkspace& ws,
-                 const ContactModel* contact = nullptr, ContactWorkspace* contact_ws = nullptr) const;
+                 const ContactModel* contact = nullptr,
+                 ContactWorkspace* contact_ws = nullptr) const;
+
+  /// Replays a given joint path (n x (N + 1) postures [rad], column k at t_k, column 0 the start)
+  /// into ws.traj with the same contact handling as run(): each step's motion goes through
+  /// `contact`, a blocking model cuts it (and with stop_at_contact holds the arm there), and the
+  /// velocities are the postures' differences over dt. Joint limits are the path's business.
+  /// Throws InputError for a non-finite path. Allocation-free.
+  DsRunStats replay(const Eigen::Ref<const Eigen::MatrixXd>& path, DsWorkspace& ws,
+                    const ContactModel* contact = nullptr,
+                    ContactWorkspace* contact_ws = nullptr) const;
 
  private:
   DsOptions options_;

@@ -22,24 +22,24 @@
 namespace imitate {
 
 struct ProblemOptions {
-  DsOptions ds;                                 ///< the dynamical system
-  RewardOptions reward;                         ///< eq. 13 weights
-  double success_epsilon = 0.01;                ///< |q_N - goal| below this is success [rad]
-  GmrVariance variance = GmrVariance::kPaper;   ///< the covariance S(t) exploration uses
-  bool record_hand_path = false;                ///< fill Rollout::hand (needs an arm)
+  DsOptions ds;                                ///< the dynamical system
+  RewardOptions reward;                        ///< eq. 13 weights
+  double success_epsilon = 0.01;               ///< |q_N - goal| below this is success [rad]
+  GmrVariance variance = GmrVariance::kPaper;  ///< the covariance S(t) exploration uses
+  bool record_hand_path = false;               ///< fill Rollout::hand (needs an arm)
   bool isValid(std::string* error) const;
 };
 
 /// One scored rollout.
 struct Rollout {
-  Trajectory traj;               ///< postures and velocities, n x (N + 1)
-  Eigen::Matrix3Xd hand;         ///< hand path [m], 3 x (N + 1), when recorded
-  RewardParts reward;            ///< eq. 13 parts
-  double final_distance = 0.0;   ///< |q_N - goal| [rad]
+  Trajectory traj;              ///< postures and velocities, n x (N + 1)
+  Eigen::Matrix3Xd hand;        ///< hand path [m], 3 x (N + 1), when recorded
+  RewardParts reward;           ///< eq. 13 parts
+  double final_distance = 0.0;  ///< |q_N - goal| [rad]
   double min_clearance = std::numeric_limits<double>::infinity();  ///< [m], +inf without contact
-  bool collided = false;         ///< touched or entered an obstacle (clearance < 0 for ghost)
-  int contact_steps = 0;         ///< steps that touched
-  bool success = false;          ///< final_distance < epsilon and no contact
+  bool collided = false;  ///< touched or entered an obstacle (clearance < 0 for ghost)
+  int contact_steps = 0;  ///< steps that touched
+  bool success = false;   ///< final_distance < epsilon and no contact
 };
 
 class Problem;
@@ -49,7 +49,7 @@ class ProblemWorkspace {
  public:
   explicit ProblemWorkspace(const Problem& problem);
   Rollout rollout;
-  Eigen::MatrixXd profile;   ///< n x N scratch
+  Eigen::MatrixXd profile;  ///< n x N scratch
   DsWorkspace ds;
   std::unique_ptr<ContactWorkspace> contact;
   std::unique_ptr<ArmData> arm;
@@ -90,7 +90,9 @@ class Problem {
   void parameterBounds(double radius, Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   /// The default exploration covariance of Gaussian k's velocity mean: the GMM's conditional
   /// velocity covariance of component k, S_k,vv - S_k,vt S_k,t^-1 S_k,tv [(rad/s)^2], n x n.
-  const Eigen::MatrixXd& explorationCovariance(int k) const { return gmr_.conditionalCovariance(k); }
+  const Eigen::MatrixXd& explorationCovariance(int k) const {
+    return gmr_.conditionalCovariance(k);
+  }
 
   /// The profile (n x N) of parameters `params` (dim K n). Allocation-free.
   void profile(const Eigen::Ref<const Eigen::VectorXd>& params,
@@ -106,6 +108,14 @@ class Problem {
   /// Rollout of a given modulation profile (n x N).
   const Rollout& evaluateProfile(const Eigen::Ref<const Eigen::MatrixXd>& profile,
                                  ProblemWorkspace& ws) const;
+
+  /// Scores a given joint path (n x (N + 1) postures [rad], column k at t_k; column 0 must be
+  /// the start) exactly as a rollout is scored: the same sweep checks and contact model (a
+  /// blocking model stops the arm where the path first touches), the same reward against the
+  /// first profile, the same success rule. Planners that propose paths use this, so no method
+  /// scores on its own. The result lives in ws.rollout. Allocation-free.
+  const Rollout& evaluatePath(const Eigen::Ref<const Eigen::MatrixXd>& path,
+                              ProblemWorkspace& ws) const;
 
   /// Hand path of a trajectory (needs an arm).
   Eigen::Matrix3Xd handPath(const Trajectory& traj) const;

@@ -22,16 +22,13 @@
 
 namespace imitate {
 
-class CollisionWorld;
-
 /// The hybrid names: "ompl+nac".
 std::vector<std::string> hybridMethodNames();
 
 /// Builds the hybrid `name` with `options`; nullptr when `name` is not a hybrid. Throws InputError
-/// for an unknown option key (listing the valid ones), an unknown planner or a bad value. A null
-/// `world` validates only: solve() then throws InputError (the planner needs the world).
+/// for an unknown option key (listing the valid ones), an unknown planner or a bad value. The
+/// planner queries the Problem's contact model (requirements()).
 std::unique_ptr<Method> makeHybridMethod(const std::string& name,
-                                         const std::map<std::string, std::string>& options,
-                                         std::shared_ptr<const CollisionWorld> world);
+                                         const std::map<std::string, std::string>& options);
 
 }  // namespace imitate

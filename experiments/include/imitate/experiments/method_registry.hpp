@@ -1,6 +1,7 @@
 // The one place that knows every method: turns a name such as "nac", "nac-no-ds" or
-// "nlopt:LN_COBYLA" plus key=value options into a Method, and says how the Problem must be
-// built for it (the "RL without the DS" ablation runs on a profile-only Problem).
+// "nlopt:LN_COBYLA" plus key=value options into a Method. What a method needs of its Problem
+// (e.g. the "RL without the DS" ablation's profile-only DS) the method itself declares
+// (Method::requirements()).
 #pragma once
 
 #include <map>
@@ -21,16 +22,10 @@ struct MethodSpec {
 /// members).
 std::vector<std::string> methodNames();
 
-class CollisionWorld;
-
 /// Builds the method; throws InputError listing the valid names for an unknown one, or the
-/// valid keys for an unknown option. Methods that need the scene's geometry (Ipopt's clearance
-/// constraints, OMPL's validity checker) get `world`; without it they cannot be built.
-std::unique_ptr<Method> makeMethod(const MethodSpec& spec,
-                                   std::shared_ptr<const CollisionWorld> world = nullptr);
-
-/// Adjusts the problem options the method needs (e.g. DsMode::kProfileOnly for nac-no-ds).
-void adjustProblemOptions(const std::string& method, ProblemOptions& options);
+/// valid keys for an unknown option. The method gets everything else from the Problem it
+/// solves.
+std::unique_ptr<Method> makeMethod(const MethodSpec& spec);
 
 /// "key=value" -> (key, value); throws InputError naming the text otherwise.
 std::pair<std::string, std::string> parseKeyValue(const std::string& text);

@@ -15,34 +15,33 @@ namespace imitate {
 struct Scene;
 
 struct ProblemSetup {
-  std::string scene_path;   ///< YAML scene; empty: the built-in default (the paper's setting)
-  std::string model_path;   ///< JSON model; empty: learned from the default demonstrations
-  std::string scene_yaml;   ///< scene text, used instead of scene_path when not empty
-  std::string model_json;   ///< model text, used instead of model_path when not empty
-  DefaultModelOptions default_model;    ///< how the default model is learned
+  std::string scene_path;  ///< YAML scene; empty: the built-in default (the paper's setting)
+  std::string model_path;  ///< JSON model; empty: learned from the default demonstrations
+  std::string scene_yaml;  ///< scene text, used instead of scene_path when not empty
+  std::string model_json;  ///< model text, used instead of model_path when not empty
+  DefaultModelOptions default_model;  ///< how the default model is learned
   /// Demonstrations CSV to learn the model from (with default_model.fit and .align) instead of
   /// the synthetic demonstrator; ignored when a model file or text is given.
   std::string demos_csv;
-  int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
-  std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
-  std::optional<Eigen::VectorXd> goal;  ///< explicit goal posture [rad]; default: IK of target
-  std::string contact = "block";        ///< block | penalty | ghost | none
-  bool use_arm = true;      ///< false: the pure DS in the model's own space, no scene
+  int start_index = 0;  ///< 1-based index into the scene's starts (1 = lowest); 0: none
+  std::optional<Eigen::VectorXd> start;  ///< explicit start posture [rad]
+  std::optional<Eigen::VectorXd> goal;   ///< explicit goal posture [rad]; default: IK of target
+  std::string contact = "block";         ///< block | penalty | ghost | none
+  bool use_arm = true;                   ///< false: the pure DS in the model's own space, no scene
   ProblemOptions options;
 };
 
 struct ResolvedProblem {
-  std::shared_ptr<const Scene> scene;      ///< null for the pure DS
+  std::shared_ptr<const Scene> scene;  ///< null for the pure DS
   std::shared_ptr<const Problem> problem;
-  std::string model_source;                ///< the file, or "default"
-  std::string scene_source;                ///< the file, or "default"
+  std::string model_source;  ///< the file, or "default"
+  std::string scene_source;  ///< the file, or "default"
 };
 
 /// Throws InputError naming the flag or file at fault.
 ResolvedProblem resolveProblem(const ProblemSetup& setup);
 
 class ContactModel;
-class CollisionWorld;
 
 /// Builds many Problems on one scene and model (the harness: starts x method variants) sharing
 /// the scene, the learned model, the collision world and the contact model.
@@ -54,7 +53,6 @@ class ProblemFactory {
   const Scene& scene() const { return *scene_; }
   std::shared_ptr<const Scene> scenePtr() const { return scene_; }
   const VelocityModel& model() const { return model_; }
-  std::shared_ptr<const CollisionWorld> world() const { return world_; }
   int startCount() const { return static_cast<int>(starts_.size()); }
   const Eigen::VectorXd& startPosture(int index1) const { return starts_.at(index1 - 1); }
   const Eigen::VectorXd& goal() const { return goal_; }
@@ -66,8 +64,7 @@ class ProblemFactory {
   std::shared_ptr<const Scene> scene_;
   VelocityModel model_;
   std::shared_ptr<const ArmModel> arm_;
-  std::shared_ptr<const CollisionWorld> world_;
-  std::shared_ptr<const ContactModel> contact_;
+  std::shared_ptr<const ContactModel> contact_;  ///< the one collision world, inside
   std::vector<Eigen::VectorXd> starts_;
   Eigen::VectorXd goal_;
 };

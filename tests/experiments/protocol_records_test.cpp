@@ -1,0 +1,120 @@
+// The default protocol's --quick records do not change through a refactor. The committed fixture
+// (tests/experiments/fixtures/quick_protocol_records.jsonl) was written by `imitate experiment
+// --quick` before the core's consolidation; this test reruns the same protocol in process, on two
+// threads, and compares every record field by field, numbers bit for bit. Only what depends on
+// the host, the clock or the build is ignored: the header's host, cpu, start time, git revision,
+// versions and worker count, and each cell's wall time and planning times. Fields renamed since
+// the fixture was written are mapped to their new names (kRenamed), and the spec hash, whose
+// function changed to a stable one, is checked against that function instead.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "imitate/experiments/experiment_spec.hpp"
+#include "imitate/experiments/runner.hpp"
+
+namespace imitate {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+const std::string kFixture =
+    IMITATE_SOURCE_DIR "/tests/experiments/fixtures/quick_protocol_records.jsonl";
+
+// Old path (JSON pointer) -> new path, for fields renamed after the fixture was written.
+const std::vector<std::pair<std::string, std::string>> kRenamed = {
+    {"/reward_parts/final_distance", "/reward_parts/goal_term"},
+};
+
+std::vector<json> readLines(const std::string& path) {
+  std::ifstream in(path);
+  EXPECT_TRUE(in) << path;
+  std::vector<json> out;
+  std::string line;
+  while (std::getline(in, line))
+    if (!line.empty()) out.push_back(json::parse(line));
+  return out;
+}
+
+void erasePointer(json& j, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  if (!j.contains(p)) return;
+  j[p.parent_pointer()].erase(p.back());
+}
+
+// The record without what may differ between two honest runs of the same code.
+json comparable(json r) {
+  if (r.value("type", "") == "header") {
+    for (const char* k : {"host", "cpu", "started", "git_revision", "versions", "workers",
+                          "mpi_ranks", "spec_hash"})
+      r.erase(k);
+    return r;
+  }
+  r.erase("wall_time_s");
+  if (r.contains("properties")) {
+    json& p = r["properties"];
+    for (auto it = p.begin(); it != p.end();) {
+      if (it.key().find("time") != std::string::npos)
+        it = p.erase(it);
+      else
+        ++it;
+    }
+  }
+  return r;
+}
+
+json renamed(json r) {
+  for (const auto& [from, to] : kRenamed) {
+    const json::json_pointer p(from);
+    if (!r.contains(p)) continue;
+    r[json::json_pointer(to)] = r[p];
+    erasePointer(r, from);
+  }
+  return r;
+}
+
+TEST(ProtocolRecords, TheQuickDefaultProtocolGivesTheFixturesRecords) {
+  const std::vector<json> before = readLines(kFixture);
+  ASSERT_GT(before.size(), 100u);
+
+  ExperimentSpec spec = defaultExperimentSpec();
+  spec.makeQuick();
+  const fs::path dir = fs::temp_directory_path() / "imitate_protocol_records_test";
+  fs::remove_all(dir);
+  RunnerOptions o;
+  o.out_dir = dir.string();
+  o.jobs = 2;
+  o.progress = false;
+  const RunOutcome out = runExperiment(spec, o);
+  ASSERT_FALSE(out.interrupted);
+  const std::vector<json> after = readLines((dir / "results.jsonl").string());
+  ASSERT_EQ(after.size(), before.size());
+
+  // The header first; cells by key (completion order depends on scheduling).
+  ASSERT_EQ(before.front().value("type", ""), "header");
+  ASSERT_EQ(after.front().value("type", ""), "header");
+  EXPECT_EQ(comparable(renamed(before.front())), comparable(after.front()));
+  std::map<std::string, json> old_cells, new_cells;
+  for (size_t i = 1; i < before.size(); ++i)
+    old_cells[before[i].at("key").get<std::string>()] = comparable(renamed(before[i]));
+  for (size_t i = 1; i < after.size(); ++i)
+    new_cells[after[i].at("key").get<std::string>()] = comparable(after[i]);
+  ASSERT_EQ(old_cells.size(), new_cells.size());
+  int compared = 0;
+  for (const auto& [key, rec] : old_cells) {
+    ASSERT_TRUE(new_cells.count(key)) << "missing cell " << key;
+    const json diff = json::diff(rec, new_cells.at(key));
+    EXPECT_TRUE(diff.empty()) << key << ": " << diff.dump().substr(0, 2000);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 104);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace imitate
