@@ -6,6 +6,7 @@ imitate_add_library(collision
     src/arm_geometry.cpp
     src/scene.cpp
     src/scene_yaml.cpp
+    src/scene_json.cpp
     src/collision_world.cpp
     src/scene_contact.cpp
   PUBLIC_DEPS imitate::core

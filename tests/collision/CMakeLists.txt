@@ -3,6 +3,7 @@ imitate_add_test(collision_obstacle_test SOURCES obstacle_test.cpp LIBS imitate:
 imitate_add_test(collision_arm_geometry_test SOURCES arm_geometry_test.cpp LIBS imitate::collision)
 imitate_add_test(collision_scene_test SOURCES scene_test.cpp
   LIBS imitate::collision nlohmann_json::nlohmann_json)
+imitate_add_test(collision_scene_json_test SOURCES scene_json_test.cpp LIBS imitate::collision)
 imitate_add_test(collision_geometry_bounds_test SOURCES geometry_bounds_test.cpp LIBS imitate::core)
 target_link_libraries(collision_geometry_bounds_test PRIVATE Eigen3::Eigen)
 imitate_add_test(collision_world_test SOURCES collision_world_test.cpp alloc_counter.cpp

@@ -83,4 +83,19 @@ Scene parseScene(const std::string& yaml_text, const std::string& source = "<str
 /// the starts as joint vectors (and hand points), the goal posture and the arm's links.
 std::string sceneToJson(const Scene& scene);
 
+/// The shapes of a resolved scene read back from sceneToJson's JSON (for drawing it): the
+/// obstacles as a CollisionWorld holds them (the box and the table included), the task box as
+/// the task defines it, and the target. The arm and the starts are not read.
+struct SceneShapes {
+  std::vector<Obstacle> obstacles;        ///< key "obstacles"; empty when absent
+  std::optional<Obstacle> task_box;       ///< key "box" {center, size}, named "box"
+  std::optional<Eigen::Vector3d> target;  ///< key "target" [m]
+};
+/// Parses sceneToJson's output. Throws InputError naming `source` and the field (e.g.
+/// "scene.json: obstacles[1].size: expected 3 numbers") for invalid JSON, a shape of unknown
+/// type, a vector of the wrong length or a size that is not positive.
+SceneShapes parseSceneJson(const std::string& json_text, const std::string& source = "<string>");
+/// As parseSceneJson, from a file (a scene.json the experiment runner wrote).
+SceneShapes loadSceneJson(const std::string& path);
+
 }  // namespace imitate
