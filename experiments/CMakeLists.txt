@@ -12,11 +12,35 @@ imitate_add_library(experiments
     src/problem_description.cpp
     src/experiment_spec.cpp
     src/record.cpp
+    src/results_reader.cpp
     src/runner.cpp
     src/runner_mpi.cpp
     src/report.cpp
+    src/report/results.cpp
+    src/report/stats.cpp
+    src/report/format.cpp
+    src/report/tables.cpp
+    src/report/gnuplot.cpp
+    src/report/plot_style.cpp
+    src/report/scene_draw.cpp
+    src/report/fig_profile.cpp
+    src/report/fig_paths.cpp
+    src/report/fig_trials.cpp
+    src/report/paper_reference.cpp
+    src/report/paper_section.cpp
   PUBLIC_DEPS imitate::core imitate::collision imitate::adapt imitate::baselines
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
+
+# The paper's reference numbers (specs/paper_reference.yaml) are built in, so the report works
+# from any directory and after install; editing the file reconfigures.
+file(READ specs/paper_reference.yaml IMITATE_PAPER_REFERENCE_YAML)
+if(IMITATE_PAPER_REFERENCE_YAML MATCHES "\\)imitate_yaml")
+  message(FATAL_ERROR "specs/paper_reference.yaml must not contain ')imitate_yaml'")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS specs/paper_reference.yaml)
+configure_file(src/report/paper_reference_data.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_reference_data.hpp @ONLY)
+target_include_directories(imitate_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # The git revision the records name.
 execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
@@ -46,4 +70,4 @@ if(MPI_CXX_FOUND)
   target_compile_definitions(imitate PRIVATE IMITATE_WITH_MPI)
 endif()
 install(TARGETS imitate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(FILES specs/paper.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/specs)
+install(FILES specs/paper.yaml specs/paper_reference.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/specs)

@@ -23,6 +23,7 @@
 #include "imitate/core/synthetic_demonstrator.hpp"
 #include "imitate/core/trajectory_io.hpp"
 #include "imitate/experiments/record.hpp"
+#include "imitate/experiments/results_reader.hpp"
 #include "runner_internal.hpp"
 
 #ifndef IMITATE_GIT_REVISION
@@ -41,7 +42,8 @@ std::string cellKey(const ExperimentSpec& spec, const Cell& c) {
 }
 
 std::uint64_t cellSeed(const ExperimentSpec& spec, const Cell& c) {
-  return deriveSeed(spec.seed, "start=" + std::to_string(c.start) + "/run=" + std::to_string(c.run));
+  return deriveSeed(spec.seed,
+                    "start=" + std::to_string(c.start) + "/run=" + std::to_string(c.run));
 }
 
 std::vector<Cell> experimentCells(const ExperimentSpec& spec, int start_count) {
@@ -57,58 +59,6 @@ std::vector<Cell> experimentCells(const ExperimentSpec& spec, int start_count) {
     for (int s : starts)
       for (int r = 1; r <= spec.runs; ++r) cells.push_back({m, s, r});
   return cells;
-}
-
-StoredResults readResults(const std::string& path, bool repair) {
-  StoredResults out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  in.close();
-  size_t pos = 0, good_end = 0;
-  bool bad_middle = false;
-  std::vector<std::string> kept;
-  while (pos < text.size()) {
-    const size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) {
-      ++out.dropped_lines;  // a torn last line: the write that was killed
-      break;
-    }
-    const std::string line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::parse_error&) {
-      ++out.dropped_lines;
-      bad_middle = true;
-      continue;
-    }
-    good_end = pos;
-    kept.push_back(line);
-    if (j.value("type", "") == "header") {
-      if (out.header.empty()) out.header = line;
-    } else if (j.value("type", "") == "cell") {
-      out.records.push_back(line);
-    }
-  }
-  if (repair && out.dropped_lines > 0) {
-    if (bad_middle) {
-      // Rewrite only the valid lines, atomically.
-      const std::string tmp = path + ".repair";
-      {
-        std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-        for (const auto& l : kept) o << l << '\n';
-        if (!o) throw InputError(tmp + ": write failed");
-      }
-      fs::rename(tmp, path);
-    } else if (::truncate(path.c_str(), static_cast<off_t>(good_end)) != 0) {
-      throw InputError(path + ": cannot truncate the torn last line");
-    }
-  }
-  return out;
 }
 
 namespace {
@@ -137,57 +87,56 @@ std::string isoNow() {
 }
 
 ExperimentContext::ExperimentContext(const ExperimentSpec& s) : spec(s) {
-    factory = std::make_unique<ProblemFactory>(spec.setup, spec.starts.override_starts);
-    cells = experimentCells(spec, factory->startCount());
-    // Build every Problem up front (cheap), so workers only read.
-    for (const Cell& c : cells) {
-      const std::string key = spec.methods[c.method].name + "|" + std::to_string(c.start);
-      if (problems.count(key)) continue;
-      ProblemOptions o = spec.setup.options;
-      adjustProblemOptions(spec.methods[c.method].name, o);
-      problems[key] = factory->make(c.start, o);
-    }
+  factory = std::make_unique<ProblemFactory>(spec.setup, spec.starts.override_starts);
+  cells = experimentCells(spec, factory->startCount());
+  // Build every Problem up front (cheap), so workers only read.
+  for (const Cell& c : cells) {
+    const std::string key = spec.methods[c.method].name + "|" + std::to_string(c.start);
+    if (problems.count(key)) continue;
+    ProblemOptions o = spec.setup.options;
+    adjustProblemOptions(spec.methods[c.method].name, o);
+    problems[key] = factory->make(c.start, o);
   }
+}
 
 std::string ExperimentContext::headerLine(int workers, int ranks) const {
-    json h;
-    h["type"] = "header";
-    h["format"] = "imitate-results/1";
-    h["spec"] = json::parse(spec.toJson());
-    h["spec_hash"] = std::to_string(std::hash<std::string>{}(spec.toJson()));
-    h["started"] = isoNow();
-    h["host"] = hostName();
-    h["cpu"] = cpuName();
-    h["workers"] = workers;
-    h["mpi_ranks"] = ranks;
-    h["git_revision"] = IMITATE_GIT_REVISION;
-    h["versions"] = {{"imitate", "0.1.0"},
-                     {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
-                                   std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                                   std::to_string(EIGEN_MINOR_VERSION)},
-                     {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
-                                           std::to_string(NLOHMANN_JSON_VERSION_MINOR)},
-                     {"compiler", __VERSION__}};
-    h["cells"] = cells.size();
-    return h.dump();
-  }
+  json h;
+  h["type"] = "header";
+  h["format"] = "imitate-results/1";
+  h["spec"] = json::parse(spec.toJson());
+  h["spec_hash"] = std::to_string(std::hash<std::string>{}(spec.toJson()));
+  h["started"] = isoNow();
+  h["host"] = hostName();
+  h["cpu"] = cpuName();
+  h["workers"] = workers;
+  h["mpi_ranks"] = ranks;
+  h["git_revision"] = IMITATE_GIT_REVISION;
+  h["versions"] = {
+      {"imitate", "0.1.0"},
+      {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                    "." + std::to_string(EIGEN_MINOR_VERSION)},
+      {"nlohmann_json", std::to_string(NLOHMANN_JSON_VERSION_MAJOR) + "." +
+                            std::to_string(NLOHMANN_JSON_VERSION_MINOR)},
+      {"compiler", __VERSION__}};
+  h["cells"] = cells.size();
+  return h.dump();
+}
 
-  // Runs one cell; returns its record line, or "" when it was cancelled.
+// Runs one cell; returns its record line, or "" when it was cancelled.
 std::string ExperimentContext::runCell(const Cell& c, const std::atomic<bool>* stop) const {
-    const MethodSpec& ms = spec.methods[c.method];
-    const auto& problem = problems.at(ms.name + "|" + std::to_string(c.start));
-    const auto method = makeMethod(ms, factory->world());
-    Budget budget = spec.budget;
-    budget.cancel = stop;
-    const std::uint64_t seed = cellSeed(spec, c);
-    Rng rng(seed);
-    const Summary s = method->solve(*problem, budget, rng);
-    if (s.status == Status::kCancelled) return "";
-    CellInfo info{cellKey(spec, c), ms.name, method->options(), c.start, c.run, seed,
-                  /*keep_path=*/c.run == 1};
-    return cellRecord(info, s, *problem);
-  }
-
+  const MethodSpec& ms = spec.methods[c.method];
+  const auto& problem = problems.at(ms.name + "|" + std::to_string(c.start));
+  const auto method = makeMethod(ms, factory->world());
+  Budget budget = spec.budget;
+  budget.cancel = stop;
+  const std::uint64_t seed = cellSeed(spec, c);
+  Rng rng(seed);
+  const Summary s = method->solve(*problem, budget, rng);
+  if (s.status == Status::kCancelled) return "";
+  CellInfo info{cellKey(spec, c),        ms.name, method->options(), c.start, c.run, seed,
+                /*keep_path=*/c.run == 1};
+  return cellRecord(info, s, *problem);
+}
 
 // The inputs the report's figures need, written once (they are deterministic): the resolved
 // scene, the demonstrations the default model was learned from, and the model's GMR profile.
@@ -196,7 +145,8 @@ void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
   if (!fs::exists(d / "scene.json")) {
     std::ofstream(d / "scene.json") << sceneToJson(ctx.factory->scene()) << '\n';
   }
-  if (!fs::exists(d / "model.json")) saveVelocityModel(ctx.factory->model(), (d / "model.json").string());
+  if (!fs::exists(d / "model.json"))
+    saveVelocityModel(ctx.factory->model(), (d / "model.json").string());
   if (!fs::exists(d / "profile.csv")) {
     const VelocityModel& m = ctx.factory->model();
     const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(151, 0.0, m.duration);
@@ -213,19 +163,23 @@ void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
   }
 }
 
-std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, int workers, int ranks,
-                          std::set<std::string>& done, long& skipped) {
+std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, int workers,
+                          int ranks, std::set<std::string>& done, long& skipped) {
   if (o.out_dir.empty()) throw InputError("--out DIR is required");
   fs::create_directories(o.out_dir);
   writeInputs(ctx, o.out_dir);
   const std::string path = (fs::path(o.out_dir) / "results.jsonl").string();
   const bool exists = fs::exists(path) && fs::file_size(path) > 0;
   if (exists && !o.resume)
-    throw InputError(path + " already holds results: pass --resume to continue it, or another --out");
+    throw InputError(path +
+                     " already holds results: pass --resume to continue it, or another --out");
   if (exists) {
-    const StoredResults st = readResults(path, /*repair=*/true);
-    if (st.dropped_lines > 0)
-      std::cerr << "resume: dropped " << st.dropped_lines << " torn or invalid line(s) of " << path << "\n";
+    // A line that is not JSON, other than a torn last one, is an error naming it: only a killed
+    // write is repaired.
+    const StoredResults st = readResults(path, OnBadLine::kThrow);
+    dropTornLastLine(st);
+    if (st.torn_last_line)
+      std::cerr << "resume: dropped 1 torn line at the end of " << path << "\n";
     if (!st.header.empty()) {
       const json h = json::parse(st.header);
       if (h.value("spec", json()) != json::parse(ctx.spec.toJson()))
@@ -234,7 +188,7 @@ std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, 
     std::set<std::string> keys;
     for (const Cell& c : ctx.cells) keys.insert(cellKey(ctx.spec, c));
     for (const auto& r : st.records) {
-      const std::string k = json::parse(r).value("key", "");
+      const std::string k = json::parse(r.text).value("key", "");
       if (keys.count(k)) done.insert(k);
     }
     skipped = static_cast<long>(done.size());
@@ -248,7 +202,8 @@ std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, 
 RunOutcome runExperiment(const ExperimentSpec& spec, const RunnerOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const ExperimentContext ctx(spec);
-  int jobs = o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int jobs =
+      o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   RunOutcome out;
   out.cells_total = static_cast<long>(ctx.cells.size());
   std::set<std::string> done;
@@ -282,7 +237,8 @@ RunOutcome runExperiment(const ExperimentSpec& spec, const RunnerOptions& o) {
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 0; w < std::min<int>(jobs, std::max<size_t>(todo.size(), 1)); ++w) pool.emplace_back(worker);
+  for (int w = 0; w < std::min<int>(jobs, std::max<size_t>(todo.size(), 1)); ++w)
+    pool.emplace_back(worker);
   for (auto& t : pool) t.join();
   progress.finish();
   if (!first_error.empty()) throw InputError("experiment cell failed: " + first_error);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "imitate/core/error.hpp"
+#include "imitate/experiments/plot_style.hpp"
 #include "imitate/experiments/report.hpp"
 
 namespace fs = std::filesystem;
@@ -421,4 +422,47 @@ TEST(Report, GroupsBySpecOrderAndOptionLabels) {
   EXPECT_NEAR(r.methods[1].trials_mean, 30.0, kTol);
   EXPECT_NEAR(r.methods[2].trials_mean, 10.0, kTol);
   EXPECT_EQ(r.methods[0].successes, 0);
+}
+
+TEST(Report, FigureScriptsPutTrialsOnLogAxesAndKeepOneStylePerMethod) {
+  const fs::path d = makeDir("styles", true);
+  report(d);  // the scripts are written without gnuplot too
+  const std::string fig6 = slurp(d / "figures" / "fig6_trials_per_start.gp");
+  EXPECT_NE(fig6.find("set logscale y"), std::string::npos);
+  EXPECT_NE(slurp(d / "figures" / "fig8_histograms.gp").find("set logscale x"), std::string::npos);
+  const std::string cmp = slurp(d / "figures" / "fig_comparison.gp");
+  EXPECT_NE(cmp.find("set logscale y"), std::string::npos);
+  // The comparison chart stays narrow: "size W,H" with W <= 1600.
+  const size_t at = cmp.find("pngcairo size ") != std::string::npos ? cmp.find("pngcairo size ")
+                                                                    : cmp.find("png size ");
+  ASSERT_NE(at, std::string::npos);
+  const int width = std::stoi(cmp.substr(cmp.find("size ", at) + 5));
+  EXPECT_LE(width, 1600);
+  // nac and nac-no-ds: their own colours and markers in Fig. 6, the same in Fig. 7.
+  const auto styles = imitate::methodStyles({"ds-only", "nac", "nac-no-ds"});
+  const std::string fig7 = slurp(d / "figures" / "fig7_trajectories.gp");
+  for (int i = 1; i <= 2; ++i) {
+    const std::string pt = "pt " + std::to_string(styles[i].point_type) + " ";
+    const std::string color = "lc rgb '" + styles[i].color + "'";
+    EXPECT_NE(fig6.find(pt), std::string::npos) << pt;
+    EXPECT_NE(fig6.find(color), std::string::npos) << color;
+    EXPECT_NE(fig7.find(color), std::string::npos) << color;
+    EXPECT_NE(fig7.find(pt), std::string::npos) << pt;
+  }
+  EXPECT_NE(styles[1].color, styles[2].color);
+}
+
+TEST(Report, SceneIsReadThroughTheCollisionLayer) {
+  const fs::path d = makeDir("scene", true);
+  report(d);
+  // The plate and the box of scene_small.json are drawn; the 2 m table is left out.
+  const std::string data = slurp(d / "figures" / "fig5_paths_scene.dat");
+  EXPECT_EQ(data.find("NaN NaN NaN NaN NaN NaN"), std::string::npos);
+  EXPECT_NE(slurp(d / "report.md").find("large shapes not drawn: table"), std::string::npos);
+  // A bad scene.json: the figures go on without obstacles, and the report says why.
+  std::ofstream(d / "scene.json", std::ios::trunc)
+      << R"({"obstacles": [{"name": "p", "type": "cone", "center": [0, 0, 0]}]})";
+  report(d);
+  const std::string md = slurp(d / "report.md");
+  EXPECT_NE(md.find("obstacles[0].type: unknown shape type 'cone'"), std::string::npos) << md;
 }

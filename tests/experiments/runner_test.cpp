@@ -43,10 +43,13 @@ fs::path tempDir(const std::string& name) {
 // Cell records by key, with the timing fields removed.
 std::map<std::string, json> records(const fs::path& dir) {
   std::map<std::string, json> out;
-  for (const auto& line : readResults((dir / "results.jsonl").string(), false).records) {
-    json j = json::parse(line);
+  for (const auto& line : readResults((dir / "results.jsonl").string()).records) {
+    json j = json::parse(line.text);
     for (auto it = j.begin(); it != j.end();) {
-      if (isTimingField(it.key())) it = j.erase(it); else ++it;
+      if (isTimingField(it.key()))
+        it = j.erase(it);
+      else
+        ++it;
     }
     out[j["key"].get<std::string>()] = j;
   }
@@ -96,7 +99,8 @@ TEST(Runner, ResumeAfterSigkillAndATornLineGivesTheSameRecords) {
   std::ofstream(dir / "spec.yaml") << kSpec;
   const std::string spec = (dir / "spec.yaml").string();
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
-               " --jobs 1 --no-report 2>/dev/null"), 0);
+               " --jobs 1 --no-report 2>/dev/null"),
+            0);
   // Start, wait until some cells are written, SIGKILL.
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
@@ -120,7 +124,8 @@ TEST(Runner, ResumeAfterSigkillAndATornLineGivesTheSameRecords) {
     out << R"({"type":"cell","key":"nac|{}|21|2","method":"nac","tri)";
   }
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + dir.string() +
-               " --resume --jobs 2 --no-report 2>" + (dir / "err").string()), 0);
+               " --resume --jobs 2 --no-report 2>" + (dir / "err").string()),
+            0);
   std::ifstream err(dir / "err");
   std::stringstream es;
   es << err.rdbuf();
@@ -150,12 +155,14 @@ TEST(Runner, SigintStopsCleanlyAndResumes) {
   const int code = WEXITSTATUS(status);
   EXPECT_TRUE(code == 130 || code == 0) << code;  // 0 only if it had just finished
   // Every line on disk is whole.
-  const StoredResults st = readResults((dir / "results.jsonl").string(), false);
-  EXPECT_EQ(st.dropped_lines, 0);
+  const StoredResults st = readResults((dir / "results.jsonl").string());
+  EXPECT_EQ(st.droppedLines(), 0);
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + dir.string() +
-               " --resume --no-report 2>/dev/null"), 0);
+               " --resume --no-report 2>/dev/null"),
+            0);
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
-               " --no-report 2>/dev/null"), 0);
+               " --no-report 2>/dev/null"),
+            0);
   EXPECT_EQ(records(dir), records(ref));
 }
 
@@ -166,13 +173,16 @@ TEST(Runner, MpiEqualsTheSingleProcessRun) {
   const std::string spec = (dir / "spec.yaml").string();
   // LeakSanitizer (in the asan preset) reports OpenMPI's own allocations from dlopen'ed
   // components that no suppression can name; leaks are checked everywhere else.
-  ASSERT_EQ(sh("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -np 2 " + kBin + " experiment --mpi --config " +
-               spec + " --out " + dir.string() + " --no-report >/dev/null 2>" + (dir / "err").string()),
-            0) << std::ifstream(dir / "err").rdbuf();
+  ASSERT_EQ(sh("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -np 2 " +
+               kBin + " experiment --mpi --config " + spec + " --out " + dir.string() +
+               " --no-report >/dev/null 2>" + (dir / "err").string()),
+            0)
+      << std::ifstream(dir / "err").rdbuf();
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
-               " --no-report 2>/dev/null"), 0);
+               " --no-report 2>/dev/null"),
+            0);
   EXPECT_EQ(records(dir), records(ref));
-  const json header = json::parse(readResults((dir / "results.jsonl").string(), false).header);
+  const json header = json::parse(readResults((dir / "results.jsonl").string()).header);
   EXPECT_EQ(header["mpi_ranks"], 2);
 }
 

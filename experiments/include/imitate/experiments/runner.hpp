@@ -13,21 +13,22 @@
 #include <vector>
 
 #include "imitate/experiments/experiment_spec.hpp"
+#include "imitate/experiments/results_reader.hpp"  // readResults: what --resume reads
 
 namespace imitate {
 
 struct RunnerOptions {
-  std::string out_dir;               ///< everything is written under it
-  int jobs = 0;                      ///< worker threads; 0: the number of cores
-  bool resume = false;               ///< skip the cells already in results.jsonl
-  bool progress = true;              ///< progress bar (terminal) or a line every few seconds
+  std::string out_dir;                      ///< everything is written under it
+  int jobs = 0;                             ///< worker threads; 0: the number of cores
+  bool resume = false;                      ///< skip the cells already in results.jsonl
+  bool progress = true;                     ///< progress bar (terminal) or a line every few seconds
   const std::atomic<bool>* stop = nullptr;  ///< set by SIGINT/SIGTERM: stop cleanly
-  double progress_interval_s = 5.0;  ///< plain progress line period when not on a terminal
+  double progress_interval_s = 5.0;         ///< plain progress line period when not on a terminal
 };
 
 struct RunOutcome {
   long cells_total = 0;
-  long cells_skipped = 0;   ///< already in results.jsonl (resume)
+  long cells_skipped = 0;  ///< already in results.jsonl (resume)
   long cells_run = 0;
   long successes = 0;
   bool interrupted = false;
@@ -52,14 +53,5 @@ RunOutcome runExperiment(const ExperimentSpec& spec, const RunnerOptions& option
 /// Runs under MPI (rank 0 hands out cells and writes; the others compute). Call between
 /// MPI_Init and MPI_Finalize; every rank calls it.
 RunOutcome runExperimentMpi(const ExperimentSpec& spec, const RunnerOptions& options);
-
-/// Reads results.jsonl: the header (if any) and the cell records; drops a torn last line (and
-/// truncates the file there when `repair`), and any line that is not valid JSON.
-struct StoredResults {
-  std::string header;                 ///< the first header line's JSON text, empty if none
-  std::vector<std::string> records;   ///< JSON text of each cell record
-  long dropped_lines = 0;
-};
-StoredResults readResults(const std::string& path, bool repair);
 
 }  // namespace imitate
