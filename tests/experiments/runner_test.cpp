@@ -134,6 +134,26 @@ TEST(Runner, ResumeAfterSigkillAndATornLineGivesTheSameRecords) {
   EXPECT_EQ(lineCount(dir / "results.jsonl"), 13);  // header + 12 cells, nothing twice
 }
 
+TEST(Runner, ResumeRefusesALineThatIsNotJsonNamingIt) {
+  // Only a torn last line is a killed write; a bad line before it is reported, not repaired.
+  const fs::path dir = tempDir("badline");
+  std::ofstream(dir / "spec.yaml") << kSpec;
+  const std::string spec = (dir / "spec.yaml").string();
+  const std::string lines = "this is not JSON\n{\"type\":\"note\"}\n";
+  std::ofstream(dir / "results.jsonl") << lines;
+  EXPECT_NE(sh(kBin + " experiment --config " + spec + " --out " + dir.string() +
+               " --resume --jobs 1 --no-report 2>" + (dir / "err").string()),
+            0);
+  std::ifstream err(dir / "err");
+  std::stringstream es;
+  es << err.rdbuf();
+  EXPECT_NE(es.str().find("results.jsonl:1: not valid JSON"), std::string::npos) << es.str();
+  std::ifstream in(dir / "results.jsonl");
+  std::stringstream kept;
+  kept << in.rdbuf();
+  EXPECT_EQ(kept.str(), lines);  // left as it was
+}
+
 TEST(Runner, SigintStopsCleanlyAndResumes) {
   const fs::path dir = tempDir("sigint"), ref = tempDir("sigint_ref");
   std::ofstream(dir / "spec.yaml") << std::string(kSpec) + "";
