@@ -23,6 +23,7 @@
 #include "imitate/core/synthetic_demonstrator.hpp"
 #include "imitate/core/trajectory_io.hpp"
 #include "imitate/experiments/record.hpp"
+#include "imitate/experiments/results_reader.hpp"
 #include "runner_internal.hpp"
 
 #ifndef IMITATE_GIT_REVISION
@@ -58,58 +59,6 @@ std::vector<Cell> experimentCells(const ExperimentSpec& spec, int start_count) {
     for (int s : starts)
       for (int r = 1; r <= spec.runs; ++r) cells.push_back({m, s, r});
   return cells;
-}
-
-StoredResults readResults(const std::string& path, bool repair) {
-  StoredResults out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
-  in.close();
-  size_t pos = 0, good_end = 0;
-  bool bad_middle = false;
-  std::vector<std::string> kept;
-  while (pos < text.size()) {
-    const size_t nl = text.find('\n', pos);
-    if (nl == std::string::npos) {
-      ++out.dropped_lines;  // a torn last line: the write that was killed
-      break;
-    }
-    const std::string line = text.substr(pos, nl - pos);
-    pos = nl + 1;
-    json j;
-    try {
-      j = json::parse(line);
-    } catch (const json::parse_error&) {
-      ++out.dropped_lines;
-      bad_middle = true;
-      continue;
-    }
-    good_end = pos;
-    kept.push_back(line);
-    if (j.value("type", "") == "header") {
-      if (out.header.empty()) out.header = line;
-    } else if (j.value("type", "") == "cell") {
-      out.records.push_back(line);
-    }
-  }
-  if (repair && out.dropped_lines > 0) {
-    if (bad_middle) {
-      // Rewrite only the valid lines, atomically.
-      const std::string tmp = path + ".repair";
-      {
-        std::ofstream o(tmp, std::ios::binary | std::ios::trunc);
-        for (const auto& l : kept) o << l << '\n';
-        if (!o) throw InputError(tmp + ": write failed");
-      }
-      fs::rename(tmp, path);
-    } else if (::truncate(path.c_str(), static_cast<off_t>(good_end)) != 0) {
-      throw InputError(path + ": cannot truncate the torn last line");
-    }
-  }
-  return out;
 }
 
 namespace {
@@ -230,10 +179,12 @@ std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, 
     throw InputError(path +
                      " already holds results: pass --resume to continue it, or another --out");
   if (exists) {
-    const StoredResults st = readResults(path, /*repair=*/true);
-    if (st.dropped_lines > 0)
-      std::cerr << "resume: dropped " << st.dropped_lines << " torn or invalid line(s) of " << path
-                << "\n";
+    // A line that is not JSON, other than a torn last one, is an error naming it: only a killed
+    // write is repaired.
+    const StoredResults st = readResults(path, OnBadLine::kThrow);
+    dropTornLastLine(st);
+    if (st.torn_last_line)
+      std::cerr << "resume: dropped 1 torn line at the end of " << path << "\n";
     if (!st.header.empty()) {
       const json h = json::parse(st.header);
       if (h.value("spec", json()) != json::parse(ctx.spec.toJson()))
@@ -242,7 +193,7 @@ std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, 
     std::set<std::string> keys;
     for (const Cell& c : ctx.cells) keys.insert(cellKey(ctx.spec, c));
     for (const auto& r : st.records) {
-      const std::string k = json::parse(r).value("key", "");
+      const std::string k = json::parse(r.text).value("key", "");
       if (keys.count(k)) done.insert(k);
     }
     skipped = static_cast<long>(done.size());

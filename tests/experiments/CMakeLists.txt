@@ -10,3 +10,6 @@ add_dependencies(experiments_runner_test imitate)
 imitate_add_test(experiments_problem_setup_test SOURCES problem_setup_test.cpp LIBS imitate::experiments)
 imitate_add_test(experiments_protocol_records_test SOURCES protocol_records_test.cpp
   LIBS imitate::experiments nlohmann_json::nlohmann_json)
+imitate_add_test(experiments_results_reader_test SOURCES results_reader_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_plot_style_test SOURCES plot_style_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_paper_reference_test SOURCES paper_reference_test.cpp LIBS imitate::experiments)

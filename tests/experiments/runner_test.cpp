@@ -43,10 +43,13 @@ fs::path tempDir(const std::string& name) {
 // Cell records by key, with the timing fields removed.
 std::map<std::string, json> records(const fs::path& dir) {
   std::map<std::string, json> out;
-  for (const auto& line : readResults((dir / "results.jsonl").string(), false).records) {
-    json j = json::parse(line);
+  for (const auto& line : readResults((dir / "results.jsonl").string()).records) {
+    json j = json::parse(line.text);
     for (auto it = j.begin(); it != j.end();) {
-      if (isTimingField(it.key())) it = j.erase(it); else ++it;
+      if (isTimingField(it.key()))
+        it = j.erase(it);
+      else
+        ++it;
     }
     out[j["key"].get<std::string>()] = j;
   }
@@ -96,7 +99,8 @@ TEST(Runner, ResumeAfterSigkillAndATornLineGivesTheSameRecords) {
   std::ofstream(dir / "spec.yaml") << kSpec;
   const std::string spec = (dir / "spec.yaml").string();
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
-               " --jobs 1 --no-report 2>/dev/null"), 0);
+               " --jobs 1 --no-report 2>/dev/null"),
+            0);
   // Start, wait until some cells are written, SIGKILL.
   const pid_t pid = fork();
   ASSERT_GE(pid, 0);
@@ -120,13 +124,34 @@ TEST(Runner, ResumeAfterSigkillAndATornLineGivesTheSameRecords) {
     out << R"({"type":"cell","key":"nac|{}|21|2","method":"nac","tri)";
   }
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + dir.string() +
-               " --resume --jobs 2 --no-report 2>" + (dir / "err").string()), 0);
+               " --resume --jobs 2 --no-report 2>" + (dir / "err").string()),
+            0);
   std::ifstream err(dir / "err");
   std::stringstream es;
   es << err.rdbuf();
   EXPECT_NE(es.str().find("dropped 1 torn"), std::string::npos) << es.str();
   EXPECT_EQ(records(dir), records(ref));
   EXPECT_EQ(lineCount(dir / "results.jsonl"), 13);  // header + 12 cells, nothing twice
+}
+
+TEST(Runner, ResumeRefusesALineThatIsNotJsonNamingIt) {
+  // Only a torn last line is a killed write; a bad line before it is reported, not repaired.
+  const fs::path dir = tempDir("badline");
+  std::ofstream(dir / "spec.yaml") << kSpec;
+  const std::string spec = (dir / "spec.yaml").string();
+  const std::string lines = "this is not JSON\n{\"type\":\"note\"}\n";
+  std::ofstream(dir / "results.jsonl") << lines;
+  EXPECT_NE(sh(kBin + " experiment --config " + spec + " --out " + dir.string() +
+               " --resume --jobs 1 --no-report 2>" + (dir / "err").string()),
+            0);
+  std::ifstream err(dir / "err");
+  std::stringstream es;
+  es << err.rdbuf();
+  EXPECT_NE(es.str().find("results.jsonl:1: not valid JSON"), std::string::npos) << es.str();
+  std::ifstream in(dir / "results.jsonl");
+  std::stringstream kept;
+  kept << in.rdbuf();
+  EXPECT_EQ(kept.str(), lines);  // left as it was
 }
 
 TEST(Runner, SigintStopsCleanlyAndResumes) {
@@ -150,12 +175,14 @@ TEST(Runner, SigintStopsCleanlyAndResumes) {
   const int code = WEXITSTATUS(status);
   EXPECT_TRUE(code == 130 || code == 0) << code;  // 0 only if it had just finished
   // Every line on disk is whole.
-  const StoredResults st = readResults((dir / "results.jsonl").string(), false);
-  EXPECT_EQ(st.dropped_lines, 0);
+  const StoredResults st = readResults((dir / "results.jsonl").string());
+  EXPECT_EQ(st.droppedLines(), 0);
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + dir.string() +
-               " --resume --no-report 2>/dev/null"), 0);
+               " --resume --no-report 2>/dev/null"),
+            0);
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
-               " --no-report 2>/dev/null"), 0);
+               " --no-report 2>/dev/null"),
+            0);
   EXPECT_EQ(records(dir), records(ref));
 }
 
@@ -166,13 +193,16 @@ TEST(Runner, MpiEqualsTheSingleProcessRun) {
   const std::string spec = (dir / "spec.yaml").string();
   // LeakSanitizer (in the asan preset) reports OpenMPI's own allocations from dlopen'ed
   // components that no suppression can name; leaks are checked everywhere else.
-  ASSERT_EQ(sh("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -np 2 " + kBin + " experiment --mpi --config " +
-               spec + " --out " + dir.string() + " --no-report >/dev/null 2>" + (dir / "err").string()),
-            0) << std::ifstream(dir / "err").rdbuf();
+  ASSERT_EQ(sh("ASAN_OPTIONS=detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -np 2 " +
+               kBin + " experiment --mpi --config " + spec + " --out " + dir.string() +
+               " --no-report >/dev/null 2>" + (dir / "err").string()),
+            0)
+      << std::ifstream(dir / "err").rdbuf();
   ASSERT_EQ(sh(kBin + " experiment --config " + spec + " --out " + ref.string() +
-               " --no-report 2>/dev/null"), 0);
+               " --no-report 2>/dev/null"),
+            0);
   EXPECT_EQ(records(dir), records(ref));
-  const json header = json::parse(readResults((dir / "results.jsonl").string(), false).header);
+  const json header = json::parse(readResults((dir / "results.jsonl").string()).header);
   EXPECT_EQ(header["mpi_ranks"], 2);
 }
 
