@@ -1,6 +1,7 @@
 imitate_add_library(core
   SOURCES
     src/error.cpp
+    src/option_schema.cpp
     src/random.cpp
     src/arm_model.cpp
     src/hoap3.cpp
@@ -15,6 +16,7 @@ imitate_add_library(core
     src/default_model.cpp
     src/reward.cpp
     src/problem.cpp
+    src/problem_option_table.cpp
     src/method.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

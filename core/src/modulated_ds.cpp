@@ -3,20 +3,11 @@
 #include <cmath>
 
 #include "imitate/core/error.hpp"
+#include "imitate/core/problem_option_table.hpp"
 
 namespace imitate {
 
-bool DsOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!(dt > 0.0 && dt <= 1.0)) return fail("DsOptions.dt must be in (0, 1] s");
-  if (!(settle_time >= 0.0)) return fail("DsOptions.settle_time must be >= 0 s");
-  if (!(alpha > 0.0 && alpha * dt <= 1.0)) return fail("DsOptions.alpha must be in (0, 1/dt] 1/s");
-  if (!(beta > 0.0 && beta * dt <= 1.0)) return fail("DsOptions.beta must be in (0, 1/dt] 1/s");
-  return true;
-}
+bool DsOptions::isValid(std::string* error) const { return dsOptionTable().validate(*this, error); }
 
 void Trajectory::resize(int n, int steps) {
   t.resize(steps + 1);

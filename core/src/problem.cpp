@@ -4,16 +4,12 @@
 #include <cstdio>
 
 #include "imitate/core/error.hpp"
+#include "imitate/core/problem_option_table.hpp"
 
 namespace imitate {
 
 bool ProblemOptions::isValid(std::string* error) const {
-  if (!ds.isValid(error) || !reward.isValid(error)) return false;
-  if (!(success_epsilon > 0.0 && std::isfinite(success_epsilon))) {
-    if (error) *error = "ProblemOptions.success_epsilon must be > 0 rad";
-    return false;
-  }
-  return true;
+  return problemOptionTable().validate(*this, error);
 }
 
 namespace {

@@ -3,18 +3,12 @@
 #include <cmath>
 
 #include "imitate/core/error.hpp"
+#include "imitate/core/problem_option_table.hpp"
 
 namespace imitate {
 
 bool RewardOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!(c1 >= 0.0 && std::isfinite(c1))) return fail("RewardOptions.c1 must be >= 0");
-  if (!(c2 >= 0.0 && std::isfinite(c2))) return fail("RewardOptions.c2 must be >= 0");
-  if (!(c3 >= 0.0 && std::isfinite(c3))) return fail("RewardOptions.c3 must be >= 0");
-  return true;
+  return rewardOptionTable().validate(*this, error);
 }
 
 RewardParts computeReward(const RewardOptions& options,
