@@ -1,83 +1,50 @@
 #include "imitate/adapt/nac.hpp"
 
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
 
 #include "imitate/adapt/enac_critic.hpp"
 #include "imitate/core/error.hpp"
 
 namespace imitate {
 
-bool NacOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!(exploration >= 0.0 && std::isfinite(exploration))) return fail("nac: exploration must be >= 0");
-  if (!(alpha_learn > 0.0 && alpha_learn <= 1.0)) return fail("nac: alpha_learn must be in (0, 1]");
-  if (!(forget >= 0.0 && forget <= 1.0)) return fail("nac: forget must be in [0, 1]");
-  if (window < 1) return fail("nac: window must be >= 1");
-  if (!(angle_epsilon > 0.0 && angle_epsilon <= M_PI)) return fail("nac: angle_epsilon must be in (0, pi]");
-  if (!(discount > 0.0 && discount <= 1.0)) return fail("nac: discount must be in (0, 1]");
-  if (!(ridge >= 0.0)) return fail("nac: ridge must be >= 0");
-  if (!(max_step >= 0.0)) return fail("nac: max_step must be >= 0");
-  return true;
+const OptionTable<NacOptions>& nacOptionTable() {
+  static const OptionTable<NacOptions> table = [] {
+    using R = OptionRange;
+    OptionTable<NacOptions> t("nac");
+    t.real("exploration", &NacOptions::exploration, R::atLeast(0.0), "",
+           "Policy std as a multiple of the GMR std (eq. 7)");
+    t.real("alpha_learn", &NacOptions::alpha_learn, R::leftOpen(0.0, 1.0), "",
+           "Learning rate of eq. 21");
+    t.real("forget", &NacOptions::forget, R::closed(0.0, 1.0), "", "beta of eq. 22-23");
+    t.integer("window", &NacOptions::window, R::closed(1, 1e6), "trials",
+              "h: trials over which w must be stable");
+    t.real("angle_epsilon", &NacOptions::angle_epsilon, R::leftOpen(0.0, M_PI), "rad",
+           "epsilon of the convergence test");
+    t.real("discount", &NacOptions::discount, R::leftOpen(0.0, 1.0), "",
+           "The discount of eq. 15-16");
+    t.real("ridge", &NacOptions::ridge, R::atLeast(0.0), "",
+           "Relative ridge of the critic's solve");
+    t.flag("shared_critic", &NacOptions::shared_critic,
+           "One critic over all means instead of one per Gaussian");
+    t.real("max_step", &NacOptions::max_step, R::atLeast(0.0), "",
+           "Largest mean change per update, relative to the mean velocities' norm (0: no cap)");
+    t.flag("explore_until_duration", &NacOptions::explore_until_duration,
+           "Explore only until the demonstrated duration T (StepwisePolicyOptions)");
+    return t;
+  }();
+  return table;
 }
 
-namespace {
-double parseDouble(const std::string& key, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d))
-    throw InputError("option '" + key + "': '" + v + "' is not a number");
-  return d;
+bool NacOptions::isValid(std::string* error) const {
+  return nacOptionTable().validate(*this, error);
 }
-bool parseBool(const std::string& key, const std::string& v) {
-  if (v == "true" || v == "1" || v == "yes" || v == "on") return true;
-  if (v == "false" || v == "0" || v == "no" || v == "off") return false;
-  throw InputError("option '" + key + "': '" + v + "' is not a boolean (true/false)");
-}
-std::string fmt(double d) {
-  std::ostringstream o;
-  o.precision(12);
-  o << d;
-  return o.str();
-}
-}  // namespace
 
 void NacOptions::set(const std::string& key, const std::string& value) {
-  if (key == "exploration") exploration = parseDouble(key, value);
-  else if (key == "alpha_learn") alpha_learn = parseDouble(key, value);
-  else if (key == "forget") forget = parseDouble(key, value);
-  else if (key == "window") {
-    const double d = parseDouble(key, value);
-    if (d != std::floor(d) || d < 1 || d > 1e6) throw InputError("option 'window' must be an integer >= 1");
-    window = static_cast<int>(d);
-  } else if (key == "angle_epsilon") angle_epsilon = parseDouble(key, value);
-  else if (key == "discount") discount = parseDouble(key, value);
-  else if (key == "ridge") ridge = parseDouble(key, value);
-  else if (key == "shared_critic") shared_critic = parseBool(key, value);
-  else if (key == "max_step") max_step = parseDouble(key, value);
-  else if (key == "explore_until_duration") explore_until_duration = parseBool(key, value);
-  else {
-    std::string keys;
-    for (const auto& kv : toMap()) keys += (keys.empty() ? "" : ", ") + kv.first;
-    throw InputError("unknown option '" + key + "' for nac; valid: " + keys);
-  }
+  nacOptionTable().set(*this, key, value);
 }
 
 std::map<std::string, std::string> NacOptions::toMap() const {
-  return {{"exploration", fmt(exploration)},
-          {"alpha_learn", fmt(alpha_learn)},
-          {"forget", fmt(forget)},
-          {"window", std::to_string(window)},
-          {"angle_epsilon", fmt(angle_epsilon)},
-          {"discount", fmt(discount)},
-          {"ridge", fmt(ridge)},
-          {"shared_critic", shared_critic ? "true" : "false"},
-          {"max_step", fmt(max_step)},
-          {"explore_until_duration", explore_until_duration ? "true" : "false"}};
+  return nacOptionTable().toMap(*this);
 }
 
 NacMethod::NacMethod(NacOptions options, std::string name)

@@ -18,37 +18,42 @@ namespace imitate {
 
 bool isPagmoAlgorithm(const std::string& name) { return name == "cmaes" || name == "xnes"; }
 
+const OptionTable<PagmoOptions>& pagmoOptionTable() {
+  static const OptionTable<PagmoOptions> table = [] {
+    using R = OptionRange;
+    OptionTable<PagmoOptions> t("pagmo");
+    t.include(&PagmoOptions::explore, explorationOptionTable());
+    t.real("bound_radius", &PagmoOptions::bound_radius, R::above(0.0), "rad/s",
+           "Box: initial means +- radius");
+    t.integer("population", &PagmoOptions::population, R::closed(0, 1e9), "",
+              "Individuals per generation; 0: 4 + floor(3 ln P) (else >= 5)");
+    t.flag("force_bounds", &PagmoOptions::force_bounds, "Clip samples into the box");
+    t.real("xtol", &PagmoOptions::xtol, R::atLeast(0.0), "rad/s",
+           "pagmo's step tolerance before a restart");
+    t.check([](const PagmoOptions& o) {
+      return o.population != 0 && o.population < 5
+                 ? "population must be 0 (auto) or >= 5, got " + std::to_string(o.population)
+                 : std::string();
+    });
+    return t;
+  }();
+  return table;
+}
+
 bool PagmoOptions::isValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    if (error) *error = m;
+  if (!isPagmoAlgorithm(algorithm)) {
+    if (error) *error = "unknown pagmo algorithm '" + algorithm + "'; valid: cmaes, xnes";
     return false;
-  };
-  if (!isPagmoAlgorithm(algorithm)) return fail("unknown pagmo algorithm '" + algorithm + "'; valid: cmaes, xnes");
-  if (!explore.isValid(error)) return false;
-  if (!(bound_radius > 0.0 && std::isfinite(bound_radius))) return fail(algorithm + ": bound_radius must be > 0");
-  if (population != 0 && population < 5) return fail(algorithm + ": population must be 0 (auto) or >= 5");
-  if (!(xtol >= 0.0 && std::isfinite(xtol))) return fail(algorithm + ": xtol must be >= 0");
-  return true;
+  }
+  return pagmoOptionTable().validate(*this, error, algorithm);
 }
 
 void PagmoOptions::set(const std::string& key, const std::string& value) {
-  using namespace option_text;
-  if (explore.set(key, value)) return;
-  if (key == "bound_radius") bound_radius = toDouble(key, value);
-  else if (key == "population") population = toInt(key, value, 0);
-  else if (key == "force_bounds") force_bounds = toBool(key, value);
-  else if (key == "xtol") xtol = toDouble(key, value);
-  else unknownKey(algorithm, key, toMap());
+  pagmoOptionTable().set(*this, key, value, algorithm);
 }
 
 std::map<std::string, std::string> PagmoOptions::toMap() const {
-  using namespace option_text;
-  std::map<std::string, std::string> m{{"bound_radius", format(bound_radius)},
-                                       {"population", std::to_string(population)},
-                                       {"force_bounds", format(force_bounds)},
-                                       {"xtol", format(xtol)}};
-  explore.addTo(m);
-  return m;
+  return pagmoOptionTable().toMap(*this);
 }
 
 PagmoMethod::PagmoMethod(PagmoOptions options) : options_(std::move(options)) {

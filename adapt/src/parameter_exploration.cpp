@@ -3,70 +3,38 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
 #include "imitate/core/error.hpp"
 
 namespace imitate {
 
-namespace option_text {
-double toDouble(const std::string& key, const std::string& v) {
-  char* end = nullptr;
-  const double d = std::strtod(v.c_str(), &end);
-  if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(d))
-    throw InputError("option '" + key + "': '" + v + "' is not a number");
-  return d;
+const OptionTable<ExplorationOptions>& explorationOptionTable() {
+  static const OptionTable<ExplorationOptions> table = [] {
+    OptionTable<ExplorationOptions> t("exploration");
+    t.real("exploration", &ExplorationOptions::exploration, OptionRange::above(0.0), "",
+           "Scale of the GMM's conditional velocity covariances");
+    t.flag("isotropic", &ExplorationOptions::isotropic,
+           "sigma^2 I instead of the GMM's covariances");
+    t.real("sigma", &ExplorationOptions::sigma, OptionRange::above(0.0), "rad/s",
+           "Isotropic exploration std");
+    return t;
+  }();
+  return table;
 }
-bool toBool(const std::string& key, const std::string& v) {
-  if (v == "true" || v == "1" || v == "yes" || v == "on") return true;
-  if (v == "false" || v == "0" || v == "no" || v == "off") return false;
-  throw InputError("option '" + key + "': '" + v + "' is not a boolean (true/false)");
-}
-int toInt(const std::string& key, const std::string& v, int min_value) {
-  const double d = toDouble(key, v);
-  if (d != std::floor(d) || d < min_value || d > 1e9)
-    throw InputError("option '" + key + "' must be an integer >= " + std::to_string(min_value));
-  return static_cast<int>(d);
-}
-std::string format(double d) {
-  std::ostringstream o;
-  o.precision(12);
-  o << d;
-  return o.str();
-}
-std::string format(bool b) { return b ? "true" : "false"; }
-void unknownKey(const std::string& method, const std::string& key,
-                const std::map<std::string, std::string>& valid) {
-  std::string keys;
-  for (const auto& kv : valid) keys += (keys.empty() ? "" : ", ") + kv.first;
-  throw InputError("unknown option '" + key + "' for " + method + "; valid: " + keys);
-}
-}  // namespace option_text
 
 bool ExplorationOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!(exploration > 0.0 && std::isfinite(exploration))) return fail("exploration must be > 0");
-  if (!(sigma > 0.0 && std::isfinite(sigma))) return fail("sigma must be > 0");
-  return true;
+  return explorationOptionTable().validate(*this, error);
 }
 
 bool ExplorationOptions::set(const std::string& key, const std::string& value) {
-  if (key == "exploration") exploration = option_text::toDouble(key, value);
-  else if (key == "isotropic") isotropic = option_text::toBool(key, value);
-  else if (key == "sigma") sigma = option_text::toDouble(key, value);
-  else return false;
+  if (!explorationOptionTable().has(key)) return false;
+  explorationOptionTable().set(*this, key, value);
   return true;
 }
 
 void ExplorationOptions::addTo(std::map<std::string, std::string>& out) const {
-  out["exploration"] = option_text::format(exploration);
-  out["isotropic"] = option_text::format(isotropic);
-  out["sigma"] = option_text::format(sigma);
+  for (const auto& [k, v] : explorationOptionTable().toMap(*this)) out[k] = v;
 }
 
 Eigen::MatrixXd parameterCovariance(const Problem& problem, const ExplorationOptions& options) {

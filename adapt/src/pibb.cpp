@@ -9,42 +9,39 @@
 
 namespace imitate {
 
+const OptionTable<PibbOptions>& pibbOptionTable() {
+  static const OptionTable<PibbOptions> table = [] {
+    using R = OptionRange;
+    OptionTable<PibbOptions> t("pibb");
+    t.include(&PibbOptions::explore, explorationOptionTable());
+    t.integer("population", &PibbOptions::population, R::closed(2, 1e9), "rollouts",
+              "Rollouts per update");
+    t.real("eliteness", &PibbOptions::eliteness, R::above(0.0), "", "h of the cost weighting");
+    t.flag("adapt_covariance", &PibbOptions::adapt_covariance,
+           "Weighted-covariance update (PI^BB-CMA); false: decay only");
+    t.real("covariance_floor", &PibbOptions::covariance_floor, R::closed(0.0, 1.0), "",
+           "Sigma >= floor Sigma_0");
+    t.real("decay", &PibbOptions::decay, R::leftOpen(0.0, 1.0), "", "Factor on Sigma per update");
+    t.check([](const PibbOptions& o) {
+      return o.adapt_covariance && o.covariance_floor <= 0.0
+                 ? std::string("covariance_floor must be > 0 with adapt_covariance")
+                 : std::string();
+    });
+    return t;
+  }();
+  return table;
+}
+
 bool PibbOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!explore.isValid(error)) return false;
-  if (population < 2) return fail("pibb: population must be >= 2");
-  if (!(eliteness > 0.0 && std::isfinite(eliteness))) return fail("pibb: eliteness must be > 0");
-  if (!(covariance_floor >= 0.0 && covariance_floor <= 1.0))
-    return fail("pibb: covariance_floor must be in [0, 1]");
-  if (!(decay > 0.0 && decay <= 1.0)) return fail("pibb: decay must be in (0, 1]");
-  if (adapt_covariance && covariance_floor <= 0.0)
-    return fail("pibb: covariance_floor must be > 0 with adapt_covariance");
-  return true;
+  return pibbOptionTable().validate(*this, error);
 }
 
 void PibbOptions::set(const std::string& key, const std::string& value) {
-  using namespace option_text;
-  if (explore.set(key, value)) return;
-  if (key == "population") population = toInt(key, value, 2);
-  else if (key == "eliteness") eliteness = toDouble(key, value);
-  else if (key == "adapt_covariance") adapt_covariance = toBool(key, value);
-  else if (key == "covariance_floor") covariance_floor = toDouble(key, value);
-  else if (key == "decay") decay = toDouble(key, value);
-  else unknownKey("pibb", key, toMap());
+  pibbOptionTable().set(*this, key, value);
 }
 
 std::map<std::string, std::string> PibbOptions::toMap() const {
-  using namespace option_text;
-  std::map<std::string, std::string> m{{"population", std::to_string(population)},
-                                       {"eliteness", format(eliteness)},
-                                       {"adapt_covariance", format(adapt_covariance)},
-                                       {"covariance_floor", format(covariance_floor)},
-                                       {"decay", format(decay)}};
-  explore.addTo(m);
-  return m;
+  return pibbOptionTable().toMap(*this);
 }
 
 PibbMethod::PibbMethod(PibbOptions options, std::string name)

@@ -8,30 +8,30 @@
 
 namespace imitate {
 
+const OptionTable<PowerOptions>& powerOptionTable() {
+  static const OptionTable<PowerOptions> table = [] {
+    using R = OptionRange;
+    OptionTable<PowerOptions> t("power");
+    t.include(&PowerOptions::explore, explorationOptionTable());
+    t.integer("importance", &PowerOptions::importance, R::closed(1, 1e9), "rollouts",
+              "Rollouts kept for importance sampling");
+    t.real("beta", &PowerOptions::beta, R::atLeast(0.0), "",
+           "Sharpness of the return transform (0: plain average)");
+    return t;
+  }();
+  return table;
+}
+
 bool PowerOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!explore.isValid(error)) return false;
-  if (importance < 1) return fail("power: importance must be >= 1");
-  if (!(beta >= 0.0 && std::isfinite(beta))) return fail("power: beta must be >= 0");
-  return true;
+  return powerOptionTable().validate(*this, error);
 }
 
 void PowerOptions::set(const std::string& key, const std::string& value) {
-  using namespace option_text;
-  if (explore.set(key, value)) return;
-  if (key == "importance") importance = toInt(key, value, 1);
-  else if (key == "beta") beta = toDouble(key, value);
-  else unknownKey("power", key, toMap());
+  powerOptionTable().set(*this, key, value);
 }
 
 std::map<std::string, std::string> PowerOptions::toMap() const {
-  std::map<std::string, std::string> m{{"importance", std::to_string(importance)},
-                                       {"beta", option_text::format(beta)}};
-  explore.addTo(m);
-  return m;
+  return powerOptionTable().toMap(*this);
 }
 
 PowerMethod::PowerMethod(PowerOptions options, std::string name)

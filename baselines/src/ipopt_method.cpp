@@ -12,15 +12,8 @@
 
 #include "imitate/baselines/ghost_programme.hpp"
 #include "imitate/core/error.hpp"
-#include "option_text.hpp"
 
 namespace imitate {
-
-using baselines_detail::fmt;
-using baselines_detail::joined;
-using baselines_detail::parseBool;
-using baselines_detail::parseDouble;
-using baselines_detail::parseInteger;
 
 // ---- status mapping -------------------------------------------------------------------------
 
@@ -98,84 +91,49 @@ std::string ipoptStatusName(int code) {
 
 // ---- options --------------------------------------------------------------------------------
 
+const OptionTable<IpoptOptions>& ipoptOptionTable() {
+  static const OptionTable<IpoptOptions> table = [] {
+    using R = OptionRange;
+    using O = IpoptOptions;
+    OptionTable<O> t("ipopt");
+    t.real("bound_radius", &O::bound_radius, R::above(0.0), "rad/s",
+           "Half-width of the box around the initial means");
+    t.real("init_perturbation", &O::init_perturbation, R::atLeast(0.0), "rad/s",
+           "Std of the seeded start perturbation; 0: none");
+    t.integer("constraint_points", &O::constraint_points, R::closed(1, 1e6), "",
+              "M, clearance constraints (segments of the N steps)");
+    t.flag("segment_min", &O::segment_min, "c_i: min over the segment (true) or its last posture");
+    t.real("clearance_margin", &O::clearance_margin, R::any(), "m",
+           "Required clearance of every constrained posture");
+    t.real("final_margin", &O::final_margin, R::rightOpen(0.0, 1.0), "",
+           "The final-distance bound is (1 - final_margin) success_epsilon");
+    t.real("clearance_horizon", &O::clearance_horizon, R::above(0.0).withInf(), "m",
+           "Clearances above this need not be exact; inf: always exact");
+    t.real("fd_step", &O::fd_step, R::above(0.0), "rad/s", "Forward-difference step");
+    t.integer("threads", &O::threads, R::closed(1, 256), "",
+              "Threads for the finite-difference rollouts");
+    t.real("tol", &O::tol, R::above(0.0), "", "Ipopt's tol");
+    t.real("acceptable_tol", &O::acceptable_tol, R::above(0.0), "", "Ipopt's acceptable_tol");
+    t.integer("max_iter", &O::max_iter, R::closed(0, 1e8), "", "Ipopt's max_iter");
+    t.integer("lbfgs_memory", &O::lbfgs_memory, R::closed(1, 1000), "",
+              "Ipopt's limited_memory_max_history");
+    t.choice("mu_strategy", &O::mu_strategy, std::vector<std::string>{"monotone", "adaptive"},
+             "Ipopt's mu_strategy");
+    return t;
+  }();
+  return table;
+}
+
 bool IpoptOptions::isValid(std::string* error) const {
-  auto fail = [&](const char* m) {
-    if (error) *error = m;
-    return false;
-  };
-  if (!(bound_radius > 0.0 && std::isfinite(bound_radius)))
-    return fail("ipopt: bound_radius must be > 0 rad/s");
-  if (!(init_perturbation >= 0.0 && std::isfinite(init_perturbation)))
-    return fail("ipopt: init_perturbation must be >= 0 rad/s");
-  if (constraint_points < 1) return fail("ipopt: constraint_points must be >= 1");
-  if (!std::isfinite(clearance_margin)) return fail("ipopt: clearance_margin must be finite (m)");
-  if (!(final_margin >= 0.0 && final_margin < 1.0))
-    return fail("ipopt: final_margin must be in [0, 1)");
-  if (!(clearance_horizon > 0.0)) return fail("ipopt: clearance_horizon must be > 0 m");
-  if (!(fd_step > 0.0 && std::isfinite(fd_step))) return fail("ipopt: fd_step must be > 0 rad/s");
-  if (threads < 1 || threads > 256) return fail("ipopt: threads must be in [1, 256]");
-  if (!(tol > 0.0)) return fail("ipopt: tol must be > 0");
-  if (!(acceptable_tol > 0.0)) return fail("ipopt: acceptable_tol must be > 0");
-  if (max_iter < 0) return fail("ipopt: max_iter must be >= 0");
-  if (lbfgs_memory < 1) return fail("ipopt: lbfgs_memory must be >= 1");
-  if (mu_strategy != "monotone" && mu_strategy != "adaptive")
-    return fail("ipopt: mu_strategy must be monotone or adaptive");
-  return true;
+  return ipoptOptionTable().validate(*this, error);
 }
 
 void IpoptOptions::set(const std::string& key, const std::string& value) {
-  static const std::pair<const char*, double IpoptOptions::*> kNumbers[] = {
-      {"bound_radius", &IpoptOptions::bound_radius},
-      {"init_perturbation", &IpoptOptions::init_perturbation},
-      {"clearance_margin", &IpoptOptions::clearance_margin},
-      {"final_margin", &IpoptOptions::final_margin},
-      {"clearance_horizon", &IpoptOptions::clearance_horizon},
-      {"fd_step", &IpoptOptions::fd_step},
-      {"tol", &IpoptOptions::tol},
-      {"acceptable_tol", &IpoptOptions::acceptable_tol}};
-  static const std::tuple<const char*, int IpoptOptions::*, long, long> kIntegers[] = {
-      {"constraint_points", &IpoptOptions::constraint_points, 1, 1000000},
-      {"threads", &IpoptOptions::threads, 1, 256},
-      {"max_iter", &IpoptOptions::max_iter, 0, 100000000},
-      {"lbfgs_memory", &IpoptOptions::lbfgs_memory, 1, 1000}};
-  for (const auto& [name, field] : kNumbers) {
-    if (key == name) {
-      this->*field = parseDouble(key, value);
-      return;
-    }
-  }
-  for (const auto& [name, field, lo, hi] : kIntegers) {
-    if (key == name) {
-      this->*field = static_cast<int>(parseInteger(key, value, lo, hi));
-      return;
-    }
-  }
-  if (key == "segment_min") {
-    segment_min = parseBool(key, value);
-  } else if (key == "mu_strategy") {
-    if (value != "monotone" && value != "adaptive")
-      throw InputError("option 'mu_strategy': '" + value + "' is not monotone or adaptive");
-    mu_strategy = value;
-  } else {
-    throw InputError("unknown option '" + key + "' for ipopt; valid: " + joined(toMap()));
-  }
+  ipoptOptionTable().set(*this, key, value);
 }
 
 std::map<std::string, std::string> IpoptOptions::toMap() const {
-  return {{"bound_radius", fmt(bound_radius)},
-          {"init_perturbation", fmt(init_perturbation)},
-          {"constraint_points", std::to_string(constraint_points)},
-          {"segment_min", segment_min ? "true" : "false"},
-          {"clearance_margin", fmt(clearance_margin)},
-          {"final_margin", fmt(final_margin)},
-          {"clearance_horizon", fmt(clearance_horizon)},
-          {"fd_step", fmt(fd_step)},
-          {"threads", std::to_string(threads)},
-          {"tol", fmt(tol)},
-          {"acceptable_tol", fmt(acceptable_tol)},
-          {"max_iter", std::to_string(max_iter)},
-          {"lbfgs_memory", std::to_string(lbfgs_memory)},
-          {"mu_strategy", mu_strategy}};
+  return ipoptOptionTable().toMap(*this);
 }
 
 GhostProgrammeOptions IpoptOptions::ghostOptions() const {

@@ -11,14 +11,8 @@
 #include <mutex>
 
 #include "imitate/core/error.hpp"
-#include "option_text.hpp"
 
 namespace imitate {
-
-using baselines_detail::fmt;
-using baselines_detail::joined;
-using baselines_detail::parseDouble;
-using baselines_detail::parseInteger;
 
 const char* toString(ForcedStop reason) {
   switch (reason) {
@@ -150,6 +144,46 @@ std::string nloptResultName(int result) {
 
 // ---- options --------------------------------------------------------------------------------
 
+const OptionTable<NloptOptions>& nloptOptionTable() {
+  static const OptionTable<NloptOptions> table = [] {
+    using R = OptionRange;
+    OptionTable<NloptOptions> t("nlopt");
+    t.choice("local", &NloptOptions::local, nloptAlgorithmNames(),
+             "Local optimiser of the algorithms that run one (MLSL, AUGLAG)");
+    t.real("bound_radius", &NloptOptions::bound_radius, R::above(0.0), "rad/s",
+           "Half-width of the box around the initial means");
+    t.real("initial_step", &NloptOptions::initial_step, R::atLeast(0.0), "rad/s",
+           "NLopt's initial step, at most bound_radius / 2; 0: NLopt's own heuristic");
+    t.real("init_perturbation", &NloptOptions::init_perturbation, R::atLeast(0.0), "rad/s",
+           "Std of the seeded start perturbation; 0: none");
+    t.real("xtol_rel", &NloptOptions::xtol_rel, R::atLeast(0.0), "",
+           "Relative parameter tolerance (0 disables it)");
+    t.real("xtol_abs", &NloptOptions::xtol_abs, R::atLeast(0.0), "rad/s",
+           "Absolute parameter tolerance (0 disables it)");
+    t.real("ftol_rel", &NloptOptions::ftol_rel, R::atLeast(0.0), "",
+           "Relative objective tolerance (0 disables it)");
+    t.real("ftol_abs", &NloptOptions::ftol_abs, R::atLeast(0.0), "",
+           "Absolute objective tolerance in reward units (0 disables it)");
+    t.real("stopval", &NloptOptions::stopval, R::any().withInf(), "",
+           "Stop when the objective (-reward) falls below this; -inf disables it");
+    t.choice("gradient", &NloptOptions::gradient,
+             std::vector<std::pair<std::string, FiniteDifference>>{
+                 {"forward", FiniteDifference::kForward}, {"central", FiniteDifference::kCentral}},
+             "Finite-difference gradient estimate");
+    t.real("fd_step", &NloptOptions::fd_step, R::above(0.0), "rad/s", "Finite-difference step");
+    t.integer("population", &NloptOptions::population, R::closed(0, 1e6), "",
+              "Population of CRS2/ISRES/ESCH/MLSL; 0: NLopt's default");
+    t.check([](const NloptOptions& o) {
+      return nloptAlgorithmUsesLocal(o.local) || !compiledIn(o.local)
+                 ? "local must be a compiled-in algorithm that needs no local optimiser (got " +
+                       o.local + ")"
+                 : std::string();
+    });
+    return t;
+  }();
+  return table;
+}
+
 bool NloptOptions::isValid(std::string* error) const {
   auto fail = [&](const std::string& m) {
     if (error) *error = m;
@@ -160,72 +194,15 @@ bool NloptOptions::isValid(std::string* error) const {
                 "'; valid: " + joinedNames(nloptAlgorithmNames()));
   if (!compiledIn(algorithm))
     return fail("NLopt algorithm " + algorithm + " is not compiled into this NLopt build");
-  if (!isNloptAlgorithm(local))
-    return fail("unknown NLopt local algorithm '" + local +
-                "'; valid: " + joinedNames(nloptAlgorithmNames()));
-  if (nloptAlgorithmUsesLocal(local) || !compiledIn(local))
-    return fail("nlopt: local must be a compiled-in algorithm that needs no local optimiser (got " +
-                local + ")");
-  if (!(bound_radius > 0.0 && std::isfinite(bound_radius)))
-    return fail("nlopt: bound_radius must be > 0 rad/s");
-  if (!(initial_step >= 0.0 && std::isfinite(initial_step)))
-    return fail("nlopt: initial_step must be >= 0 rad/s");
-  if (!(init_perturbation >= 0.0 && std::isfinite(init_perturbation)))
-    return fail("nlopt: init_perturbation must be >= 0 rad/s");
-  if (!(xtol_rel >= 0.0) || !(xtol_abs >= 0.0) || !(ftol_rel >= 0.0) || !(ftol_abs >= 0.0))
-    return fail("nlopt: tolerances (xtol_rel, xtol_abs, ftol_rel, ftol_abs) must be >= 0");
-  if (std::isnan(stopval)) return fail("nlopt: stopval must be a number");
-  if (!(fd_step > 0.0 && std::isfinite(fd_step))) return fail("nlopt: fd_step must be > 0 rad/s");
-  if (population < 0) return fail("nlopt: population must be >= 0");
-  return true;
+  return nloptOptionTable().validate(*this, error);
 }
 
 void NloptOptions::set(const std::string& key, const std::string& value) {
-  static const std::pair<const char*, double NloptOptions::*> kNumbers[] = {
-      {"bound_radius", &NloptOptions::bound_radius},
-      {"initial_step", &NloptOptions::initial_step},
-      {"init_perturbation", &NloptOptions::init_perturbation},
-      {"xtol_rel", &NloptOptions::xtol_rel},
-      {"xtol_abs", &NloptOptions::xtol_abs},
-      {"ftol_rel", &NloptOptions::ftol_rel},
-      {"ftol_abs", &NloptOptions::ftol_abs},
-      {"stopval", &NloptOptions::stopval},
-      {"fd_step", &NloptOptions::fd_step}};
-  for (const auto& [name, field] : kNumbers) {
-    if (key == name) {
-      this->*field = parseDouble(key, value);
-      return;
-    }
-  }
-  if (key == "local") {
-    if (!isNloptAlgorithm(value))
-      throw InputError("option 'local': unknown NLopt algorithm '" + value +
-                       "'; valid: " + joinedNames(nloptAlgorithmNames()));
-    local = value;
-  } else if (key == "gradient") {
-    if (value != "forward" && value != "central")
-      throw InputError("option 'gradient': '" + value + "' is not forward or central");
-    gradient = value == "forward" ? FiniteDifference::kForward : FiniteDifference::kCentral;
-  } else if (key == "population") {
-    population = static_cast<int>(parseInteger(key, value, 0, 1000000));
-  } else {
-    throw InputError("unknown option '" + key + "' for nlopt; valid: " + joined(toMap()));
-  }
+  nloptOptionTable().set(*this, key, value);
 }
 
 std::map<std::string, std::string> NloptOptions::toMap() const {
-  return {{"local", local},
-          {"bound_radius", fmt(bound_radius)},
-          {"initial_step", fmt(initial_step)},
-          {"init_perturbation", fmt(init_perturbation)},
-          {"xtol_rel", fmt(xtol_rel)},
-          {"xtol_abs", fmt(xtol_abs)},
-          {"ftol_rel", fmt(ftol_rel)},
-          {"ftol_abs", fmt(ftol_abs)},
-          {"stopval", fmt(stopval)},
-          {"gradient", gradient == FiniteDifference::kCentral ? "central" : "forward"},
-          {"fd_step", fmt(fd_step)},
-          {"population", std::to_string(population)}};
+  return nloptOptionTable().toMap(*this);
 }
 
 // ---- the method -----------------------------------------------------------------------------

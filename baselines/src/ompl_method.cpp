@@ -46,18 +46,11 @@
 
 #include "imitate/collision/collision_world.hpp"
 #include "imitate/core/error.hpp"
-#include "option_text.hpp"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace imitate {
-
-using baselines_detail::fmt;
-using baselines_detail::joined;
-using baselines_detail::parseBool;
-using baselines_detail::parseDouble;
-using baselines_detail::parseInteger;
 
 // ---- planner names ---------------------------------------------------------------------------
 
@@ -101,8 +94,9 @@ std::string joinedNames(const std::vector<std::string>& v) {
   return s;
 }
 
-const char* scoringName(OmplScoring s) { return s == OmplScoring::kDirect ? "direct" : "projected"; }
-const char* objectiveName(OmplObjective o) { return o == OmplObjective::kLength ? "length" : "nominal"; }
+const char* scoringName(OmplScoring s) {
+  return s == OmplScoring::kDirect ? "direct" : "projected";
+}
 
 double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -163,70 +157,51 @@ double omplDisplacementBound(const Eigen::MatrixXd& lever_arms,
 
 // ---- options ---------------------------------------------------------------------------------
 
+const OptionTable<OmplOptions>& omplOptionTable() {
+  static const OptionTable<OmplOptions> table = [] {
+    using R = OptionRange;
+    using O = OmplOptions;
+    OptionTable<O> t("ompl");
+    t.choice("objective", &O::objective,
+             std::vector<std::pair<std::string, OmplObjective>>{
+                 {"length", OmplObjective::kLength}, {"nominal", OmplObjective::kNominal}},
+             "The planners' optimisation objective");
+    t.real("planning_time", &O::planning_time, R::above(0.0), "s", "Per attempt");
+    t.integer("max_validity_checks", &O::max_validity_checks, R::closed(0, 1e12), "",
+              "Per attempt; 0: no cap");
+    t.real("resolution", &O::resolution, R::above(0.0), "m",
+           "Largest arm-point motion between checked postures");
+    t.real("clearance", &O::clearance, R::atLeast(0.0), "m",
+           "Extra clearance planned postures keep");
+    t.flag("simplify", &O::simplify, "OMPL's PathSimplifier after planning");
+    t.real("simplify_time", &O::simplify_time, R::atLeast(0.0), "s", "Its time cap");
+    t.real("nominal_weight", &O::nominal_weight, R::atLeast(0.0), "1/rad",
+           "w of the nominal objective");
+    t.real("range", &O::range, R::atLeast(0.0), "",
+           "The planner's range parameter where it has one; 0: OMPL's");
+    t.integer("attempts", &O::attempts, R::closed(1, 1e6), "",
+              "Plan-and-score attempts while the budget allows");
+    t.flag("verbose", &O::verbose, "OMPL's own console output");
+    return t;
+  }();
+  return table;
+}
+
 bool OmplOptions::isValid(std::string* error) const {
-  auto fail = [&](const std::string& m) {
-    if (error) *error = m;
+  if (!isOmplPlanner(planner)) {
+    if (error)
+      *error = "unknown OMPL planner '" + planner + "'; valid: " + joinedNames(omplPlannerNames());
     return false;
-  };
-  if (!isOmplPlanner(planner))
-    return fail("unknown OMPL planner '" + planner + "'; valid: " + joinedNames(omplPlannerNames()));
-  if (!(planning_time > 0.0 && std::isfinite(planning_time)))
-    return fail("ompl: planning_time must be > 0 s");
-  if (max_validity_checks < 0) return fail("ompl: max_validity_checks must be >= 0");
-  if (!(resolution > 0.0 && std::isfinite(resolution))) return fail("ompl: resolution must be > 0 m");
-  if (!(clearance >= 0.0 && std::isfinite(clearance))) return fail("ompl: clearance must be >= 0 m");
-  if (!(simplify_time >= 0.0 && std::isfinite(simplify_time)))
-    return fail("ompl: simplify_time must be >= 0 s");
-  if (!(nominal_weight >= 0.0 && std::isfinite(nominal_weight)))
-    return fail("ompl: nominal_weight must be >= 0");
-  if (!(range >= 0.0 && std::isfinite(range))) return fail("ompl: range must be >= 0");
-  if (attempts < 1) return fail("ompl: attempts must be >= 1");
-  return true;
+  }
+  return omplOptionTable().validate(*this, error);
 }
 
 void OmplOptions::set(const std::string& key, const std::string& value) {
-  static const std::pair<const char*, double OmplOptions::*> kNumbers[] = {
-      {"planning_time", &OmplOptions::planning_time},
-      {"resolution", &OmplOptions::resolution},
-      {"clearance", &OmplOptions::clearance},
-      {"simplify_time", &OmplOptions::simplify_time},
-      {"nominal_weight", &OmplOptions::nominal_weight},
-      {"range", &OmplOptions::range}};
-  for (const auto& [name, field] : kNumbers) {
-    if (key == name) {
-      this->*field = parseDouble(key, value);
-      return;
-    }
-  }
-  if (key == "objective") {
-    if (value != "length" && value != "nominal")
-      throw InputError("option 'objective': '" + value + "' is not length or nominal");
-    objective = value == "length" ? OmplObjective::kLength : OmplObjective::kNominal;
-  } else if (key == "max_validity_checks") {
-    max_validity_checks = parseInteger(key, value, 0, 1000000000000L);
-  } else if (key == "attempts") {
-    attempts = static_cast<int>(parseInteger(key, value, 1, 1000000));
-  } else if (key == "simplify") {
-    simplify = parseBool(key, value);
-  } else if (key == "verbose") {
-    verbose = parseBool(key, value);
-  } else {
-    throw InputError("unknown option '" + key + "' for ompl; valid: " + joined(toMap()));
-  }
+  omplOptionTable().set(*this, key, value);
 }
 
 std::map<std::string, std::string> OmplOptions::toMap() const {
-  return {{"objective", objectiveName(objective)},
-          {"planning_time", fmt(planning_time)},
-          {"max_validity_checks", std::to_string(max_validity_checks)},
-          {"resolution", fmt(resolution)},
-          {"clearance", fmt(clearance)},
-          {"simplify", simplify ? "true" : "false"},
-          {"simplify_time", fmt(simplify_time)},
-          {"nominal_weight", fmt(nominal_weight)},
-          {"range", fmt(range)},
-          {"attempts", std::to_string(attempts)},
-          {"verbose", verbose ? "true" : "false"}};
+  return omplOptionTable().toMap(*this);
 }
 
 // ---- the OMPL plumbing -----------------------------------------------------------------------
@@ -496,7 +471,7 @@ OmplPlan OmplMethod::plan(const Problem& problem, unsigned seed, double time_cap
   for (const auto& [name, make] : plannerTable())
     if (name == options_.planner) planner = make(si);
   if (options_.range > 0.0 && planner->params().hasParam("range"))
-    planner->params().setParam("range", fmt(options_.range));
+    planner->params().setParam("range", option_text::formatReal(options_.range));
   planner->setProblemDefinition(pdef);
   planner->setup();
 

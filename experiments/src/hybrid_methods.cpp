@@ -11,21 +11,35 @@ namespace imitate {
 
 namespace {
 
+// The options of ompl+nac: planner, planning_time, ompl.<key> and nac.<key>.
+struct OmplNacOptions {
+  OmplOptions ompl;
+  NacOptions nac;
+};
+
+const OptionTable<OmplNacOptions>& omplNacOptionTable() {
+  static const OptionTable<OmplNacOptions> table = [] {
+    OptionTable<OmplNacOptions> t("ompl+nac");
+    t.choice(
+        "planner", [](auto& o) -> auto& { return o.ompl.planner; }, omplPlannerNames(),
+        "The OMPL planner of the planning phase");
+    t.include(&OmplNacOptions::ompl, omplOptionTable(), "ompl.",
+              {{"planning_time", "planning_time"}});
+    t.include(&OmplNacOptions::nac, nacOptionTable(), "nac.");
+    return t;
+  }();
+  return table;
+}
+
 class OmplNacMethod : public Method {
  public:
-  OmplNacMethod(OmplOptions ompl, NacOptions nac, std::shared_ptr<const CollisionWorld> world)
-      : ompl_(std::move(ompl), std::move(world)), nac_(std::move(nac), "nac") {}
+  OmplNacMethod(const OmplNacOptions& options, std::shared_ptr<const CollisionWorld> world)
+      : options_(options), ompl_(options.ompl, std::move(world)), nac_(options.nac, "nac") {}
 
   std::string name() const override { return "ompl+nac"; }
 
   std::map<std::string, std::string> options() const override {
-    std::map<std::string, std::string> m;
-    m["planner"] = ompl_.omplOptions().planner;
-    for (const auto& [k, v] : ompl_.options()) m["ompl." + k] = v;
-    m["planning_time"] = m["ompl.planning_time"];
-    m.erase("ompl.planning_time");
-    for (const auto& [k, v] : nac_.options()) m["nac." + k] = v;
-    return m;
+    return omplNacOptionTable().toMap(options_);
   }
 
   Summary solve(const Problem& problem, const Budget& budget, Rng& rng) const override {
@@ -91,15 +105,10 @@ class OmplNacMethod : public Method {
   }
 
  private:
+  OmplNacOptions options_;
   OmplMethod ompl_;
   NacMethod nac_;
 };
-
-std::string keys(const std::map<std::string, std::string>& m) {
-  std::string s;
-  for (const auto& kv : m) s += (s.empty() ? "" : ", ") + kv.first;
-  return s;
-}
 
 }  // namespace
 
@@ -109,32 +118,12 @@ std::unique_ptr<Method> makeHybridMethod(const std::string& name,
                                          const std::map<std::string, std::string>& options,
                                          std::shared_ptr<const CollisionWorld> world) {
   if (name != "ompl+nac") return nullptr;
-  OmplOptions ompl;
-  ompl.scoring = OmplScoring::kProjected;
-  NacOptions nac;
-  for (const auto& [k, v] : options) {
-    if (k == "planner") {
-      if (!isOmplPlanner(v)) {
-        std::string valid;
-        for (const auto& p : omplPlannerNames()) valid += (valid.empty() ? "" : ", ") + p;
-        throw InputError("option 'planner': unknown OMPL planner '" + v + "'; valid: " + valid);
-      }
-      ompl.planner = v;
-    } else if (k == "planning_time") {
-      ompl.set("planning_time", v);
-    } else if (k.rfind("ompl.", 0) == 0) {
-      ompl.set(k.substr(5), v);
-    } else if (k.rfind("nac.", 0) == 0) {
-      nac.set(k.substr(4), v);
-    } else {
-      throw InputError("unknown option '" + k + "' for ompl+nac; valid: planner, planning_time, " +
-                       "ompl.<key> (" + keys(ompl.toMap()) + "), nac.<key> (" +
-                       keys(nac.toMap()) + ")");
-    }
-  }
+  OmplNacOptions o;
+  o.ompl.scoring = OmplScoring::kProjected;
+  omplNacOptionTable().setAll(o, options);
   std::string why;
-  if (!nac.isValid(&why)) throw InputError(why);
-  return std::make_unique<OmplNacMethod>(ompl, nac, std::move(world));
+  if (!omplNacOptionTable().validate(o, &why)) throw InputError(why);
+  return std::make_unique<OmplNacMethod>(o, std::move(world));
 }
 
 }  // namespace imitate

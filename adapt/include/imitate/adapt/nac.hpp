@@ -14,6 +14,7 @@
 
 #include "imitate/adapt/stepwise_policy.hpp"
 #include "imitate/core/method.hpp"
+#include "imitate/core/option_schema.hpp"
 
 namespace imitate {
 
@@ -42,6 +43,9 @@ struct NacOptions {
   void set(const std::string& key, const std::string& value);
   std::map<std::string, std::string> toMap() const;
 };
+
+/// The one description of NacOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<NacOptions>& nacOptionTable();
 
 class NacMethod : public Method {
  public:

@@ -43,6 +43,9 @@ struct PagmoOptions {
   std::map<std::string, std::string> toMap() const;
 };
 
+/// The one description of PagmoOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<PagmoOptions>& pagmoOptionTable();
+
 /// "cmaes", "xnes".
 bool isPagmoAlgorithm(const std::string& name);
 

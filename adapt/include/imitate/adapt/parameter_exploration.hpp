@@ -6,13 +6,14 @@
 // covariance of component k (Problem::explorationCovariance(k), the demonstrations' variability)
 // times exploration^2 (dimensionless scale). Isotropic variant: sigma^2 I, sigma in rad/s.
 //
-// Also the small text helpers every option struct of these methods uses.
+// ExplorationOptions' table is included by the option tables of these methods.
 #pragma once
 
 #include <Eigen/Core>
 #include <map>
 #include <string>
 
+#include "imitate/core/option_schema.hpp"
 #include "imitate/core/problem.hpp"
 #include "imitate/core/random.hpp"
 
@@ -50,16 +51,7 @@ class GaussianSampler {
   Eigen::MatrixXd cov_, factor_;
 };
 
-/// Text helpers of the option structs: they throw InputError naming the key.
-namespace option_text {
-double toDouble(const std::string& key, const std::string& value);
-bool toBool(const std::string& key, const std::string& value);
-int toInt(const std::string& key, const std::string& value, int min_value);
-std::string format(double d);
-std::string format(bool b);
-/// Throws InputError "unknown option 'key' for method; valid: ..." listing keys of `valid`.
-[[noreturn]] void unknownKey(const std::string& method, const std::string& key,
-                             const std::map<std::string, std::string>& valid);
-}  // namespace option_text
+/// exploration, isotropic, sigma.
+const OptionTable<ExplorationOptions>& explorationOptionTable();
 
 }  // namespace imitate

@@ -34,6 +34,9 @@ struct PibbOptions {
   std::map<std::string, std::string> toMap() const;
 };
 
+/// The one description of PibbOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<PibbOptions>& pibbOptionTable();
+
 class PibbMethod : public Method {
  public:
   explicit PibbMethod(PibbOptions options = {}, std::string name = "pibb");

@@ -31,6 +31,9 @@ struct PowerOptions {
   std::map<std::string, std::string> toMap() const;
 };
 
+/// The one description of PowerOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<PowerOptions>& powerOptionTable();
+
 class PowerMethod : public Method {
  public:
   explicit PowerMethod(PowerOptions options = {}, std::string name = "power");

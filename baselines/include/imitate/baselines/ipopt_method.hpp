@@ -39,6 +39,7 @@
 
 #include "imitate/baselines/forced_stop.hpp"
 #include "imitate/core/method.hpp"
+#include "imitate/core/option_schema.hpp"
 
 namespace imitate {
 
@@ -72,6 +73,9 @@ struct IpoptOptions {
   /// The fields that define the programme (ghost_programme.hpp).
   GhostProgrammeOptions ghostOptions() const;
 };
+
+/// The one description of IpoptOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<IpoptOptions>& ipoptOptionTable();
 
 class IpoptMethod : public Method {
  public:

@@ -31,6 +31,7 @@
 
 #include "imitate/baselines/forced_stop.hpp"
 #include "imitate/core/method.hpp"
+#include "imitate/core/option_schema.hpp"
 
 namespace imitate {
 
@@ -66,6 +67,9 @@ struct NloptOptions {
   /// Every settable field (the algorithm is part of the method's name, not an option).
   std::map<std::string, std::string> toMap() const;
 };
+
+/// The one description of NloptOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<NloptOptions>& nloptOptionTable();
 
 class NloptMethod : public Method {
  public:

@@ -45,6 +45,7 @@
 #include <vector>
 
 #include "imitate/core/method.hpp"
+#include "imitate/core/option_schema.hpp"
 
 namespace imitate {
 
@@ -79,6 +80,9 @@ struct OmplOptions {
   void set(const std::string& key, const std::string& value);
   std::map<std::string, std::string> toMap() const;
 };
+
+/// The one description of OmplOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<OmplOptions>& omplOptionTable();
 
 /// What one planning attempt produced (OmplMethod::plan).
 struct OmplPlan {
