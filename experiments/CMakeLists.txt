@@ -7,6 +7,7 @@ endif()
 imitate_add_library(experiments
   SOURCES
     src/problem_setup.cpp
+    src/problem_options.cpp
     src/method_registry.cpp
     src/hybrid_methods.cpp
     src/problem_description.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "imitate/core/error.hpp"
+#include "imitate/experiments/problem_options.hpp"
 
 namespace imitate::cli {
 
@@ -107,32 +108,29 @@ void ProblemFlags::add(CLI::App* sub, bool allow_no_arm) {
   auto* sq = sub->add_option("--start", start, "Start posture q0,q1,... [rad] (use --start=...)");
   si->excludes(sq);
   sub->add_option("--goal", goal, "Goal posture [rad] (default: IK of the scene's target)");
-  sub->add_option("--contact", contact,
-                  "Contact model: block (the obstacle stops the arm, as in the paper), penalty "
-                  "(passes through, penalised), ghost (clearance only) or none")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"block", "penalty", "ghost", "none"}));
-  sub->add_option("--mode", mode,
-                  "modulated: the paper's DS; profile-only: the profile commanded directly "
-                  "(the 'RL without the DS' ablation)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"modulated", "profile-only"}));
   if (allow_no_arm)
     sub->add_flag("--no-arm", no_arm,
                   "Run the pure DS in the model's own space (needs --model, --start, --goal)");
-  sub->add_option("--dt", dt, "Control step [s]")->capture_default_str();
-  sub->add_option("--settle", settle, "Horizon beyond the demonstrated duration T [s]")
-      ->capture_default_str();
-  sub->add_option("--alpha", alpha, "DS damping gain [1/s]")->capture_default_str();
-  sub->add_option("--beta", beta, "DS stiffness gain [1/s]")->capture_default_str();
-  sub->add_option("--epsilon", epsilon, "Success: final joint distance below this [rad]")
-      ->capture_default_str();
-  sub->add_option("--c1", c1, "Reward weight of the deviation from the first profile")
-      ->capture_default_str();
-  sub->add_option("--c2", c2, "Reward weight of the final distance to the goal")
-      ->capture_default_str();
-  sub->add_option("--c3", c3, "Reward weight of penetration depth (penalty contact)")
-      ->capture_default_str();
+  const auto& table = problemSetupOptionTable();
+  const ProblemSetup defaults;
+  option_values.assign(table.specs().size(), "");
+  for (size_t i = 0; i < table.specs().size(); ++i) {
+    const auto& spec = table.specs()[i];
+    std::string help = spec.help;
+    if (!spec.unit.empty()) help += " [" + spec.unit + "]";
+    std::string type = "FLOAT";
+    if (spec.kind == OptionKind::kInteger) type = "INT";
+    if (spec.kind == OptionKind::kFlag) type = "BOOL";
+    if (spec.kind == OptionKind::kChoice) {
+      type.clear();
+      for (const auto& c : spec.choices) type += (type.empty() ? "{" : ",") + c;
+      type += "}";
+    }
+    // The table's parser checks the value (toSetup), so the message is the same everywhere.
+    sub->add_option(optionFlag(spec.name), option_values[i], help)
+        ->type_name(type)
+        ->default_str(spec.get(defaults));
+  }
 }
 
 ProblemSetup ProblemFlags::toSetup() const {
@@ -142,20 +140,30 @@ ProblemSetup ProblemFlags::toSetup() const {
   s.start_index = start_index;
   if (!start.empty()) s.start = parseVector(start, "--start");
   if (!goal.empty()) s.goal = parseVector(goal, "--goal");
-  s.contact = contact;
   s.use_arm = !no_arm;
-  s.options.ds.dt = dt;
-  s.options.ds.settle_time = settle;
-  s.options.ds.alpha = alpha;
-  s.options.ds.beta = beta;
-  s.options.ds.mode = mode == "profile-only" ? DsMode::kProfileOnly : DsMode::kModulated;
-  s.options.success_epsilon = epsilon;
-  s.options.reward.c1 = c1;
-  s.options.reward.c2 = c2;
-  s.options.reward.c3 = c3;
+  const auto& table = problemSetupOptionTable();
+  for (size_t i = 0; i < option_values.size(); ++i) {
+    if (option_values[i].empty()) continue;
+    const auto& spec = table.specs()[i];
+    try {
+      spec.set(s, option_values[i]);
+    } catch (const InputError& e) {
+      // "settle_time: expected ..." -> "--settle-time: expected ...": name the flag typed.
+      const std::string what = e.what();
+      const bool named = what.compare(0, spec.name.size() + 1, spec.name + ":") == 0;
+      throw InputError(optionFlag(spec.name) +
+                       (named ? what.substr(spec.name.size()) : ": " + what));
+    }
+  }
   std::string why;
-  if (!s.options.isValid(&why)) throw InputError(why);
+  if (!table.validate(s, &why)) throw InputError(why);
   return s;
+}
+
+std::string ProblemFlags::option(const std::string& name) const {
+  const auto* spec = problemSetupOptionTable().find(name);
+  if (!spec) throw std::logic_error("ProblemFlags::option: no option " + name);
+  return spec->get(toSetup());
 }
 
 nlohmann::json rolloutJson(const Rollout& r) {

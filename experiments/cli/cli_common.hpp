@@ -36,18 +36,20 @@ void registerPipelineCommands(CLI::App& app);
 namespace imitate::cli {
 
 /// Flags shared by every command that builds a Problem (reproduce, adapt, problem, evaluate).
+/// The problem options' flags are generated from problemSetupOptionTable(): one flag per option,
+/// `--settle-time` for `settle_time`.
 struct ProblemFlags {
-  std::string scene, model, start, goal, contact = "block", mode = "modulated";
+  std::string scene, model, start, goal;
   int start_index = 0;
   bool no_arm = false;
-  double dt = DsOptions{}.dt, settle = DsOptions{}.settle_time, alpha = DsOptions{}.alpha,
-         beta = DsOptions{}.beta;
-  double epsilon = ProblemOptions{}.success_epsilon;
-  double c1 = RewardOptions{}.c1, c2 = RewardOptions{}.c2, c3 = RewardOptions{}.c3;
+  /// The text given for each row of problemSetupOptionTable() (empty: not given).
+  std::vector<std::string> option_values;
 
-  /// Registers the flags on `sub`. `contact_choices` lists the accepted contact models.
   void add(CLI::App* sub, bool allow_no_arm = true);
+  /// Throws InputError naming the flag for a bad value.
   ProblemSetup toSetup() const;
+  /// An option's value as text after parsing ("block" for contact when not given).
+  std::string option(const std::string& name) const;
 };
 
 /// The JSON object of a rollout's outcome: final_distance, success, steps, collided,

@@ -114,7 +114,7 @@ void registerAdaptCommand(CLI::App& app) {
     nlohmann::json j = summaryJson(s, a->seed, method->options());
     j["model"] = rp.model_source;
     j["scene"] = rp.scene_source;
-    j["contact"] = a->problem.contact;
+    j["contact"] = a->problem.option("contact");
     printJson(j);
   });
 }

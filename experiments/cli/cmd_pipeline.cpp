@@ -10,6 +10,7 @@
 #include "imitate/core/demonstrations.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/gmr.hpp"
+#include "imitate/core/problem_option_table.hpp"
 #include "imitate/core/synthetic_demonstrator.hpp"
 #include "imitate/core/trajectory_io.hpp"
 #include "imitate/experiments/problem_setup.hpp"
@@ -114,7 +115,7 @@ void registerPipelineCommands(CLI::App& app) {
     t1->excludes(t2);
     sub->add_option("--variance", a->variance,
                     "paper: eq. 7 as printed (h_k^2); exact: the mixture's conditional covariance")
-        ->capture_default_str()->check(CLI::IsMember({"paper", "exact"}));
+        ->capture_default_str();
     sub->add_option("--out", a->out, "Output CSV t,mean_*,cov_i_j")->required();
     addCommand(app, sub, [a]() {
       if (a->times.empty() && a->times_file.empty())
@@ -123,8 +124,14 @@ void registerPipelineCommands(CLI::App& app) {
           a->times.empty() ? readTimesFile(a->times_file) : parseTimeGrid(a->times);
       const VelocityModel model = loadVelocityModel(a->model);
       const Gmr gmr(model.gmm);
-      const GmrTable tab =
-          gmr.table(times, a->variance == "exact" ? GmrVariance::kExact : GmrVariance::kPaper);
+      // The problem option `variance` (one parser for its names).
+      ProblemOptions po;
+      try {
+        problemOptionTable().set(po, "variance", a->variance);
+      } catch (const InputError& e) {
+        throw InputError(std::string("--") + e.what());
+      }
+      const GmrTable tab = gmr.table(times, po.variance);
       writeProfileCsv(tab, a->out);
       printJson({{"times", times.size()}, {"output_dim", model.outputDim()},
                  {"variance", a->variance}, {"out", a->out}});

@@ -41,7 +41,7 @@ void registerRolloutCommands(CLI::App& app) {
       nlohmann::json j = rolloutJson(r);
       j["model"] = rp.model_source;
       if (rp.scene) j["scene"] = rp.scene_source;
-      j["contact"] = a->problem.no_arm ? "none" : a->problem.contact;
+      j["contact"] = a->problem.no_arm ? "none" : a->problem.option("contact");
       j["start"] = toJson(rp.problem->start());
       j["goal"] = toJson(rp.problem->goal());
       printJson(j);

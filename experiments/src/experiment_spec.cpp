@@ -9,20 +9,23 @@
 #include <sstream>
 
 #include "imitate/core/error.hpp"
+#include "problem_options_json.hpp"
 
 namespace imitate {
 
 namespace {
 
-const char* kDefaultYaml = R"(# The paper's protocol (IROS 2007, section III-A2): the box task with one obstacle, 23 starts
+const char* kDefaultYaml =
+    R"(# The paper's protocol (IROS 2007, section III-A2): the box task with one obstacle, 23 starts
 # on a vertical line (1 = lowest), 12 runs per start, a cap of 10,000 trials; every method of the
 # comparison on the same starts, seeds and budget.
 name: paper
 scene: default
 demos: {count: 26, seed: 1}
 model: {components: 6, samples: 100, init: slices}
-problem: {contact: block, dt: 0.02, settle: 1.0, alpha: 8.0, beta: 2.0, epsilon: 0.01,
-          c1: 0.05, c2: 20.0, c3: 200.0}
+problem: {contact: block, dt: 0.02, settle_time: 1.0, alpha: 8.0, beta: 2.0, ds_mode: modulated,
+          stop_at_contact: true, c1: 0.05, c2: 20.0, c3: 200.0, scale_final_by_steps: false,
+          success_epsilon: 0.01, variance: paper}
 starts: all
 runs: 12
 budget: {trials: 10000, rollouts: 0, wall_time_s: 0}
@@ -203,25 +206,24 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
     }
   }
   if (root["problem"]) {
+    // Keys and values are the problem option table's (problem_options.hpp).
     const YAML::Node& p = root["problem"];
-    checkKeys(c, p, "problem", {"contact", "dt", "settle", "alpha", "beta", "epsilon", "c1", "c2", "c3"});
-    ProblemOptions& o = s.setup.options;
-    if (p["contact"]) {
-      s.setup.contact = scalar<std::string>(c, p["contact"], "problem.contact");
-      if (s.setup.contact != "block" && s.setup.contact != "penalty" && s.setup.contact != "ghost" &&
-          s.setup.contact != "none")
-        throw InputError(c.where(p["contact"], "problem.contact") + " must be block, penalty, ghost or none");
+    const auto& table = problemSetupOptionTable();
+    if (!p.IsMap()) throw InputError(c.where(p, "problem") + " must be a mapping");
+    for (const auto& kv : p) {
+      const std::string key = kv.first.as<std::string>();
+      const std::string field = "problem." + key;
+      if (!table.has(key))
+        throw InputError(c.where(kv.first, field) + " is unknown; valid: " + table.keyList());
+      const std::string text = scalar<std::string>(c, kv.second, field);
+      try {
+        table.set(s.setup, key, text);
+      } catch (const InputError& e) {
+        throw InputError(c.where(kv.second, field) + ": " + e.what());
+      }
     }
-    if (p["dt"]) o.ds.dt = number(c, p["dt"], "problem.dt");
-    if (p["settle"]) o.ds.settle_time = number(c, p["settle"], "problem.settle");
-    if (p["alpha"]) o.ds.alpha = number(c, p["alpha"], "problem.alpha");
-    if (p["beta"]) o.ds.beta = number(c, p["beta"], "problem.beta");
-    if (p["epsilon"]) o.success_epsilon = number(c, p["epsilon"], "problem.epsilon");
-    if (p["c1"]) o.reward.c1 = number(c, p["c1"], "problem.c1");
-    if (p["c2"]) o.reward.c2 = number(c, p["c2"], "problem.c2");
-    if (p["c3"]) o.reward.c3 = number(c, p["c3"], "problem.c3");
     std::string why;
-    if (!o.isValid(&why)) throw InputError(c.where(p, "problem") + ": " + why);
+    if (!table.validate(s.setup, &why)) throw InputError(c.where(p, "problem") + ": " + why);
   }
   if (root["starts"]) s.starts = parseStarts(c, root["starts"], "starts");
   if (root["runs"]) s.runs = static_cast<int>(integer(c, root["runs"], "runs", 1, 100000));
@@ -297,10 +299,7 @@ std::string ExperimentSpec::toJson() const {
               {"samples", setup.default_model.align.samples},
               {"init", setup.default_model.fit.init == GmmInit::kKMeans ? "kmeans" : "slices"},
               {"regularization", setup.default_model.fit.regularization}};
-  const ProblemOptions& o = setup.options;
-  j["problem"] = {{"contact", setup.contact}, {"dt", o.ds.dt}, {"settle", o.ds.settle_time},
-                  {"alpha", o.ds.alpha}, {"beta", o.ds.beta}, {"epsilon", o.success_epsilon},
-                  {"c1", o.reward.c1}, {"c2", o.reward.c2}, {"c3", o.reward.c3}};
+  j["problem"] = problemOptionsJson(setup);
   j["starts"] = starts.indices.empty() ? nlohmann::json("all") : nlohmann::json(starts.indices);
   j["custom_starts"] = starts.override_starts.has_value();
   j["runs"] = runs;

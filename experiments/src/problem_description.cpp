@@ -7,6 +7,7 @@
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/problem_setup.hpp"
+#include "problem_options_json.hpp"
 
 namespace imitate {
 
@@ -14,7 +15,8 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kFormat = "imitate-problem/1";
+// 2: the options moved into one "options" object, named as in problemSetupOptionTable().
+constexpr const char* kFormat = "imitate-problem/2";
 
 json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
@@ -51,19 +53,11 @@ json content(const ProblemSetup& setup, const ResolvedProblem& rp) {
   c["model"] = json::parse(velocityModelToJson(p.model()));
   c["start"] = vec(p.start());
   c["goal"] = vec(p.goal());
-  c["contact"] = setup.use_arm ? setup.contact : "none";
-  c["ds"] = {{"dt", o.ds.dt},
-             {"settle_time", o.ds.settle_time},
-             {"alpha", o.ds.alpha},
-             {"beta", o.ds.beta},
-             {"mode", o.ds.mode == DsMode::kProfileOnly ? "profile-only" : "modulated"},
-             {"stop_at_contact", o.ds.stop_at_contact}};
-  c["reward"] = {{"c1", o.reward.c1},
-                 {"c2", o.reward.c2},
-                 {"c3", o.reward.c3},
-                 {"scale_final_by_steps", o.reward.scale_final_by_steps}};
-  c["success_epsilon"] = o.success_epsilon;
-  c["variance"] = o.variance == GmrVariance::kExact ? "exact" : "paper";
+  // The options the Problem was built with (the pure DS has no contact model).
+  ProblemSetup used = setup;
+  used.options = o;
+  if (!setup.use_arm) used.contact = ContactChoice::kNone;
+  c["options"] = problemOptionsJson(used);
   return c;
 }
 
@@ -136,21 +130,9 @@ ProblemSetup setupFromDescription(const std::string& path) {
     };
     s.start = v("start");
     s.goal = v("goal");
-    s.contact = need("contact").get<std::string>();
-    const json& ds = need("ds");
-    s.options.ds.dt = ds.at("dt").get<double>();
-    s.options.ds.settle_time = ds.at("settle_time").get<double>();
-    s.options.ds.alpha = ds.at("alpha").get<double>();
-    s.options.ds.beta = ds.at("beta").get<double>();
-    s.options.ds.mode = ds.at("mode") == "profile-only" ? DsMode::kProfileOnly : DsMode::kModulated;
-    s.options.ds.stop_at_contact = ds.at("stop_at_contact").get<bool>();
-    const json& r = need("reward");
-    s.options.reward.c1 = r.at("c1").get<double>();
-    s.options.reward.c2 = r.at("c2").get<double>();
-    s.options.reward.c3 = r.at("c3").get<double>();
-    s.options.reward.scale_final_by_steps = r.at("scale_final_by_steps").get<bool>();
-    s.options.success_epsilon = need("success_epsilon").get<double>();
-    s.options.variance = need("variance") == "exact" ? GmrVariance::kExact : GmrVariance::kPaper;
+    setProblemOptions(s, need("options"), path + ": field 'options'", /*require_all=*/true);
+    std::string why;
+    if (!problemSetupOptionTable().validate(s, &why)) throw InputError(path + ": " + why);
   } catch (const json::exception& e) {
     throw InputError(path + ": " + e.what());
   }

@@ -11,6 +11,16 @@ std::shared_ptr<const Scene> sceneFor(const ProblemSetup& s) {
   if (!s.scene_yaml.empty()) return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene"));
   return resolveScene(s.scene_path);
 }
+ContactMode contactMode(ContactChoice c) {
+  switch (c) {
+    case ContactChoice::kPenalty:
+      return ContactMode::kPenalty;
+    case ContactChoice::kGhost:
+      return ContactMode::kGhost;
+    default:
+      return ContactMode::kBlock;
+  }
+}
 VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
   if (!s.model_json.empty()) return velocityModelFromJson(s.model_json, "embedded model");
   if (!s.model_path.empty()) return loadVelocityModel(s.model_path);
@@ -89,9 +99,9 @@ ResolvedProblem resolveProblem(const ProblemSetup& s) {
     goal = scene.task.goalPosture(scene.arm);
   }
   std::shared_ptr<const ContactModel> contact;
-  if (s.contact != "none") {
+  if (s.contact != ContactChoice::kNone) {
     ContactOptions co;
-    co.mode = parseContactMode(s.contact);
+    co.mode = contactMode(s.contact);
     contact = std::make_shared<const SceneContactModel>(
         std::make_shared<const CollisionWorld>(scene), co);
   }
@@ -111,9 +121,9 @@ ProblemFactory::ProblemFactory(const ProblemSetup& setup, const std::optional<Re
                      std::to_string(scene_->arm.dof()) + " joints");
   arm_ = std::make_shared<const ArmModel>(scene_->arm);
   world_ = std::make_shared<const CollisionWorld>(*scene_);
-  if (setup.contact != "none") {
+  if (setup.contact != ContactChoice::kNone) {
     ContactOptions co;
-    co.mode = parseContactMode(setup.contact);
+    co.mode = contactMode(setup.contact);
     contact_ = std::make_shared<const SceneContactModel>(world_, co);
   }
   ReachingTask task = starts ? *starts : scene_->task;

@@ -42,6 +42,7 @@
 #include "imitate/collision/obstacle.hpp"
 #include "imitate/core/demonstrations.hpp"
 #include "imitate/core/error.hpp"
+#include "problem_options_json.hpp"
 
 namespace imitate {
 
@@ -1707,7 +1708,8 @@ ReportOutcome writeReport(const std::string& dir) {
   md << "- Starts: " << (spec.contains("starts") ? text(spec, "starts") : std::string("unknown"))
      << " (in the results: " << ranges(r.starts) << ", " << r.starts.size() << " starts)\n";
   if (spec.contains("seed")) md << "- Base seed: " << text(spec, "seed") << "\n";
-  if (spec.contains("problem")) md << "- Problem: `" << spec["problem"].dump() << "`\n";
+  if (spec.contains("problem"))
+    md << "- Problem: " << problemOptionsProvenance(spec["problem"]) << "\n";
   md << "- Methods: ";
   for (size_t i = 0; i < r.groups.size(); ++i)
     md << (i ? ", " : "") << "`" << r.groups[i].name << "`"

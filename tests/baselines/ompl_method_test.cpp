@@ -201,7 +201,7 @@ TEST(OmplMethod, StartOrGoalInCollisionFailsAtOnce) {
   for (bool bad_start : {true, false}) {
     ProblemSetup setup;
     setup.start_index = 9;
-    setup.contact = "none";  // the Problem itself would refuse an infeasible start
+    setup.contact = ContactChoice::kNone;  // the Problem itself would refuse an infeasible start
     if (bad_start) {
       setup.start_index = 0;
       setup.start = bad;

@@ -47,18 +47,19 @@ TEST(ExperimentSpec, ParsesEveryField) {
 name: small
 demos: {count: 10, seed: 4}
 model: {components: 5, samples: 80, init: kmeans}
-problem: {contact: penalty, epsilon: 0.02, c1: 0.1}
+problem: {contact: penalty, success_epsilon: 0.02, c1: 0.1}
 starts: {indices: [2, 7]}
 runs: 3
 budget: {trials: 500, rollouts: 600, wall_time_s: 5}
 seed: 9
 methods: [ds-only, {name: nac, options: {alpha_learn: 0.2}}]
-)", "s.yaml");
+)",
+                                               "s.yaml");
   EXPECT_EQ(s.name, "small");
   EXPECT_EQ(s.setup.default_model.demos.count, 10);
   EXPECT_EQ(s.setup.default_model.fit.components, 5);
   EXPECT_EQ(s.setup.default_model.fit.init, GmmInit::kKMeans);
-  EXPECT_EQ(s.setup.contact, "penalty");
+  EXPECT_EQ(s.setup.contact, ContactChoice::kPenalty);
   EXPECT_DOUBLE_EQ(s.setup.options.success_epsilon, 0.02);
   EXPECT_EQ(s.starts.indices, (std::vector<int>{2, 7}));
   EXPECT_EQ(s.budget.max_rollouts, 600);

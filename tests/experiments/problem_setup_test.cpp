@@ -1,6 +1,7 @@
 // Problems assembled on the default scene: the calibration of the paper's setting, thread
 // safety of evaluate() with collision, and bad starts.
 #include "imitate/experiments/problem_setup.hpp"
+#include "imitate/experiments/problem_options.hpp"
 
 #include <gtest/gtest.h>
 
@@ -96,7 +97,7 @@ TEST(Problem, PenaltyAndGhostReportTheCollisionTheBlockModelStops) {
   for (const char* mode : {"block", "penalty", "ghost"}) {
     ProblemSetup s;
     s.start_index = 8;
-    s.contact = mode;
+    problemSetupOptionTable().set(s, "contact", mode);
     const auto p = resolveProblem(s).problem;
     auto ws = p->makeWorkspace();
     const Rollout& r = p->evaluate(p->initialParameters(), *ws);

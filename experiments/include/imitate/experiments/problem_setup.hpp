@@ -14,6 +14,10 @@ namespace imitate {
 
 struct Scene;
 
+/// The contact model of a Problem on a scene (an option: problem_options.hpp).
+enum class ContactChoice { kBlock, kPenalty, kGhost, kNone };
+
+/// Every option lives in problemSetupOptionTable() (problem_options.hpp): contact and `options`.
 struct ProblemSetup {
   std::string scene_path;   ///< YAML scene; empty: the built-in default (the paper's setting)
   std::string model_path;   ///< JSON model; empty: learned from the default demonstrations
@@ -26,7 +30,7 @@ struct ProblemSetup {
   int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
   std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
   std::optional<Eigen::VectorXd> goal;  ///< explicit goal posture [rad]; default: IK of target
-  std::string contact = "block";        ///< block | penalty | ghost | none
+  ContactChoice contact = ContactChoice::kBlock;  ///< ignored without an arm
   bool use_arm = true;      ///< false: the pure DS in the model's own space, no scene
   ProblemOptions options;
 };
