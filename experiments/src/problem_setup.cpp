@@ -12,6 +12,16 @@ std::shared_ptr<const Scene> sceneFor(const ProblemSetup& s) {
     return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene"));
   return resolveScene(s.scene_path);
 }
+ContactMode contactMode(ContactChoice c) {
+  switch (c) {
+    case ContactChoice::kPenalty:
+      return ContactMode::kPenalty;
+    case ContactChoice::kGhost:
+      return ContactMode::kGhost;
+    default:
+      return ContactMode::kBlock;
+  }
+}
 VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
   if (!s.model_json.empty()) return velocityModelFromJson(s.model_json, "embedded model");
   if (!s.model_path.empty()) return loadVelocityModel(s.model_path);
@@ -27,10 +37,10 @@ VelocityModel modelFor(const ProblemSetup& s, const Scene* scene) {
   return learnDefaultModel(scene->arm, scene->task, s.default_model);
 }
 // The Problem's contact model, holding the one collision world of the scene (null for "none").
-std::shared_ptr<const ContactModel> contactFor(const Scene& scene, const std::string& contact) {
-  if (contact == "none") return nullptr;
+std::shared_ptr<const ContactModel> contactFor(const Scene& scene, ContactChoice contact) {
+  if (contact == ContactChoice::kNone) return nullptr;
   ContactOptions co;
-  co.mode = parseContactMode(contact);
+  co.mode = contactMode(contact);
   return std::make_shared<const SceneContactModel>(std::make_shared<const CollisionWorld>(scene),
                                                    co);
 }

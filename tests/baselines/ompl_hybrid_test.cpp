@@ -53,7 +53,7 @@ TEST(OmplHybrid, NamesAndOptions) {
   EXPECT_TRUE(bare->requirements().contact_model);
   ProblemSetup setup;
   setup.start_index = 9;
-  setup.contact = "none";
+  setup.contact = ContactChoice::kNone;
   Rng rng(1);
   EXPECT_THROW(bare->solve(*resolveProblem(setup).problem, Budget{}, rng), InputError);
 }

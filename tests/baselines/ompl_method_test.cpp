@@ -249,7 +249,7 @@ TEST(OmplMethod, BadNamesAndOptionsListTheValidOnes) {
     EXPECT_TRUE(m->requirements().contact_model);
     ProblemSetup setup;
     setup.start_index = 9;
-    setup.contact = "none";
+    setup.contact = ContactChoice::kNone;
     const ResolvedProblem free = resolveProblem(setup);
     Rng rng(1);
     EXPECT_THROW(m->solve(*free.problem, Budget{}, rng), InputError);

@@ -13,3 +13,7 @@ imitate_add_test(experiments_protocol_records_test SOURCES protocol_records_test
 imitate_add_test(experiments_results_reader_test SOURCES results_reader_test.cpp LIBS imitate::experiments)
 imitate_add_test(experiments_plot_style_test SOURCES plot_style_test.cpp LIBS imitate::experiments)
 imitate_add_test(experiments_paper_reference_test SOURCES paper_reference_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_problem_options_test SOURCES problem_options_test.cpp
+  LIBS imitate::experiments nlohmann_json::nlohmann_json)
+add_dependencies(experiments_problem_options_test imitate)
+imitate_add_test(experiments_method_options_test SOURCES method_options_test.cpp LIBS imitate::experiments)

@@ -38,6 +38,7 @@
 
 #include "imitate/baselines/forced_stop.hpp"
 #include "imitate/core/method.hpp"
+#include "imitate/core/option_schema.hpp"
 
 namespace imitate {
 
@@ -70,6 +71,9 @@ struct IpoptOptions {
   /// The fields that define the programme (ghost_programme.hpp).
   GhostProgrammeOptions ghostOptions() const;
 };
+
+/// The one description of IpoptOptions' fields (set, toMap and isValid are views of it).
+const OptionTable<IpoptOptions>& ipoptOptionTable();
 
 class IpoptMethod : public Method {
  public:

@@ -14,6 +14,10 @@ namespace imitate {
 
 struct Scene;
 
+/// The contact model of a Problem on a scene (an option: problem_options.hpp).
+enum class ContactChoice { kBlock, kPenalty, kGhost, kNone };
+
+/// Every option lives in problemSetupOptionTable() (problem_options.hpp): contact and `options`.
 struct ProblemSetup {
   std::string scene_path;  ///< YAML scene; empty: the built-in default (the paper's setting)
   std::string model_path;  ///< JSON model; empty: learned from the default demonstrations
@@ -23,11 +27,11 @@ struct ProblemSetup {
   /// Demonstrations CSV to learn the model from (with default_model.fit and .align) instead of
   /// the synthetic demonstrator; ignored when a model file or text is given.
   std::string demos_csv;
-  int start_index = 0;  ///< 1-based index into the scene's starts (1 = lowest); 0: none
-  std::optional<Eigen::VectorXd> start;  ///< explicit start posture [rad]
-  std::optional<Eigen::VectorXd> goal;   ///< explicit goal posture [rad]; default: IK of target
-  std::string contact = "block";         ///< block | penalty | ghost | none
-  bool use_arm = true;                   ///< false: the pure DS in the model's own space, no scene
+  int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
+  std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
+  std::optional<Eigen::VectorXd> goal;  ///< explicit goal posture [rad]; default: IK of target
+  ContactChoice contact = ContactChoice::kBlock;  ///< ignored without an arm
+  bool use_arm = true;      ///< false: the pure DS in the model's own space, no scene
   ProblemOptions options;
 };
 
