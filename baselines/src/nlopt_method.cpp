@@ -352,7 +352,7 @@ Summary NloptMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
 
   const nlopt_algorithm alg = algorithmOf(options_.algorithm);
   OptPtr opt(nlopt_create(alg, static_cast<unsigned>(n)));
-  checkArgument(opt != nullptr, "nlopt_create failed for " + options_.algorithm);
+  IMITATE_CHECK(opt != nullptr, "nlopt_create failed for " + options_.algorithm);
   auto ws = problem.makeWorkspace();
   NloptRun run;
   run.problem = &problem;
@@ -378,7 +378,7 @@ Summary NloptMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
   const bool uses_local = nloptAlgorithmUsesLocal(options_.algorithm);
   if (uses_local) {
     OptPtr local(nlopt_create(algorithmOf(options_.local), static_cast<unsigned>(n)));
-    checkArgument(local != nullptr, "nlopt_create failed for " + options_.local);
+    IMITATE_CHECK(local != nullptr, "nlopt_create failed for " + options_.local);
     applyTolerances(local.get(), options_, n);
     nlopt_set_local_optimizer(opt.get(), local.get());  // NLopt keeps a copy
   }

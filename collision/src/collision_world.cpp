@@ -164,7 +164,7 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
   std::set<std::string> names;
   for (const auto& o : obstacles) {
     checkArgument(o.isValid(&why), why);
-    checkArgument(names.insert(o.name).second,
+    IMITATE_CHECK(names.insert(o.name).second,
                   "CollisionWorld: duplicate obstacle '" + o.name + "'");
   }
   auto impl =
@@ -440,9 +440,7 @@ long CollisionWorkspace::pairTests() const { return impl_->pairs; }
 
 namespace {
 void checkWorkspace(const CollisionWorld::Impl* world, const CollisionWorkspace::Impl& ws) {
-  // (Tested before building the message: checkArgument's std::string would allocate per query.)
-  if (ws.world.get() != world)
-    throw std::invalid_argument("CollisionWorld: the workspace belongs to another world");
+  checkArgument(ws.world.get() == world, "CollisionWorld: the workspace belongs to another world");
 }
 }  // namespace
 

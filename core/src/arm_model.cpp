@@ -70,8 +70,8 @@ ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, Eigen::Vecto
   limits_.upper.resize(n);
   for (int i = 0; i < n; ++i) {
     JointSpec& j = joints_[i];
-    checkArgument(j.axis.norm() > 1e-12, "ArmModel: joint '" + j.name + "' has a zero axis");
-    checkArgument(j.lower < j.upper, "ArmModel: joint '" + j.name + "' needs lower < upper");
+    IMITATE_CHECK(j.axis.norm() > 1e-12, "ArmModel: joint '" + j.name + "' has a zero axis");
+    IMITATE_CHECK(j.lower < j.upper, "ArmModel: joint '" + j.name + "' needs lower < upper");
     j.axis.normalize();
     limits_.lower[i] = j.lower;
     limits_.upper[i] = j.upper;
@@ -145,13 +145,15 @@ double ArmModel::solveIkFrom(const Eigen::Vector3d& target,
       // Active set: a joint at a limit whose step would push it further out is removed from
       // the solve (its column zeroed), so the other joints take over instead of stalling.
       for (int pass = 0; pass < 2; ++pass) {
-        const Eigen::Matrix3d JJt = J * J.transpose() + lambda * lambda * Eigen::Matrix3d::Identity();
+        const Eigen::Matrix3d JJt =
+            J * J.transpose() + lambda * lambda * Eigen::Matrix3d::Identity();
         const Eigen::LDLT<Eigen::Matrix3d> ldlt(JJt);
         dq = J.transpose() * ldlt.solve(err);
         // The projector uses the undamped pseudo-inverse: with the damped one the secondary
         // task leaks into the primary and IK settles short of the target.
         const Eigen::Matrix3d JJt0 = J * J.transpose() + 1e-12 * Eigen::Matrix3d::Identity();
-        const Eigen::MatrixXd Jpinv = J.transpose() * JJt0.ldlt().solve(Eigen::Matrix3d::Identity());
+        const Eigen::MatrixXd Jpinv =
+            J.transpose() * JJt0.ldlt().solve(Eigen::Matrix3d::Identity());
         Eigen::VectorXd pull = gain * (rest - q);
         for (int i = 0; i < n; ++i)
           if (locked[i]) pull[i] = 0.0;
@@ -193,8 +195,9 @@ Eigen::VectorXd ArmModel::inverseKinematics(const Eigen::Vector3d& target,
   };
   if (dist > reach_) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, " is out of reach: %.4f m from the shoulder, the arm reaches %.4f m",
-                  dist, reach_);
+    std::snprintf(buf, sizeof buf,
+                  " is out of reach: %.4f m from the shoulder, the arm reaches %.4f m", dist,
+                  reach_);
     throw InputError("hand target " + fmt(target) + buf);
   }
   // Seeds: the caller's, then the middle of the box and a few deterministic spreads around it.
@@ -204,7 +207,8 @@ Eigen::VectorXd ArmModel::inverseKinematics(const Eigen::Vector3d& target,
   seeds.push_back(mid);
   for (int s = 0; s < 8; ++s) {
     Eigen::VectorXd v(dof());
-    for (int i = 0; i < dof(); ++i) v[i] = mid[i] + half[i] * 0.6 * std::sin(1.7 * (s + 1) * (i + 1));
+    for (int i = 0; i < dof(); ++i)
+      v[i] = mid[i] + half[i] * 0.6 * std::sin(1.7 * (s + 1) * (i + 1));
     seeds.push_back(v);
   }
   Eigen::VectorXd best, q;

@@ -39,15 +39,16 @@ Gmm::Gmm(std::vector<Component> components) : components_(std::move(components))
   double total = 0.0;
   for (size_t k = 0; k < components_.size(); ++k) {
     const auto& c = components_[k];
-    const std::string who = "Gmm component " + std::to_string(k);
-    checkSize((who + " mean").c_str(), d, c.mean.size());
-    checkSize((who + " covariance rows").c_str(), d, c.covariance.rows());
-    checkSize((who + " covariance cols").c_str(), d, c.covariance.cols());
-    checkArgument(c.prior > 0.0 && std::isfinite(c.prior), who + ": prior must be > 0");
-    checkArgument(c.mean.allFinite() && c.covariance.allFinite(), who + ": non-finite values");
-    checkArgument((c.covariance - c.covariance.transpose()).cwiseAbs().maxCoeff() <=
+    // The component's name is composed only when a check fails.
+    const auto who = [k] { return "Gmm component " + std::to_string(k); };
+    IMITATE_CHECK_SIZE(who() + " mean", d, c.mean.size());
+    IMITATE_CHECK_SIZE(who() + " covariance rows", d, c.covariance.rows());
+    IMITATE_CHECK_SIZE(who() + " covariance cols", d, c.covariance.cols());
+    IMITATE_CHECK(c.prior > 0.0 && std::isfinite(c.prior), who() + ": prior must be > 0");
+    IMITATE_CHECK(c.mean.allFinite() && c.covariance.allFinite(), who() + ": non-finite values");
+    IMITATE_CHECK((c.covariance - c.covariance.transpose()).cwiseAbs().maxCoeff() <=
                       1e-9 * (1.0 + c.covariance.cwiseAbs().maxCoeff()),
-                  who + ": covariance is not symmetric");
+                  who() + ": covariance is not symmetric");
     total += c.prior;
   }
   checkArgument(std::abs(total - 1.0) < 1e-6, "Gmm: priors must sum to 1");
@@ -56,7 +57,7 @@ Gmm::Gmm(std::vector<Component> components) : components_(std::move(components))
     c.prior /= total;
     c.covariance = (0.5 * (c.covariance + c.covariance.transpose())).eval();
     chol_.emplace_back(c.covariance);
-    checkArgument(chol_.back().info() == Eigen::Success,
+    IMITATE_CHECK(chol_.back().info() == Eigen::Success,
                   "Gmm component " + std::to_string(k) + ": covariance is not positive definite");
     const auto& L = chol_.back().matrixL();
     double logdet = 0.0;
@@ -112,8 +113,7 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
   const Eigen::VectorXd data_mean = data.rowwise().mean();
   const Eigen::VectorXd data_var =
       ((data.colwise() - data_mean).array().square().rowwise().sum() / m).matrix();
-  const Eigen::VectorXd reg =
-      (options.regularization * data_var).array() + options.min_variance;
+  const Eigen::VectorXd reg = (options.regularization * data_var).array() + options.min_variance;
   if (!(reg.minCoeff() > 0.0))
     throw InputError(
         "GMM training data: a dimension has zero variance and no covariance floor is set");
