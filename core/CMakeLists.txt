@@ -1,6 +1,7 @@
 imitate_add_library(core
   SOURCES
     src/error.cpp
+    src/stable_hash.cpp
     src/random.cpp
     src/arm_model.cpp
     src/hoap3.cpp

@@ -6,6 +6,7 @@
 
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
+#include "imitate/core/stable_hash.hpp"
 #include "imitate/experiments/problem_setup.hpp"
 
 namespace imitate {
@@ -67,28 +68,17 @@ json content(const ProblemSetup& setup, const ResolvedProblem& rp) {
   return c;
 }
 
-std::string fnv1a(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 0x100000001b3ull;
-  }
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
-  return b;
-}
-
 }  // namespace
 
 std::string problemHash(const ProblemSetup& setup, const ResolvedProblem& resolved) {
-  return fnv1a(content(setup, resolved).dump());
+  return fnv1a64Hex(content(setup, resolved).dump());
 }
 
 std::string describeProblem(const ProblemSetup& setup, const ResolvedProblem& rp,
                             double bound_radius) {
   const Problem& p = *rp.problem;
   json d = content(setup, rp);
-  d["hash"] = fnv1a(d.dump());
+  d["hash"] = fnv1a64Hex(d.dump());
   Eigen::VectorXd lo, hi;
   p.parameterBounds(bound_radius, lo, hi);
   json cov = json::array();

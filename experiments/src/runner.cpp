@@ -20,6 +20,7 @@
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/gmr.hpp"
+#include "imitate/core/stable_hash.hpp"
 #include "imitate/core/synthetic_demonstrator.hpp"
 #include "imitate/core/trajectory_io.hpp"
 #include "imitate/experiments/record.hpp"
@@ -154,7 +155,7 @@ std::string ExperimentContext::headerLine(int workers, int ranks) const {
     h["type"] = "header";
     h["format"] = "imitate-results/1";
     h["spec"] = json::parse(spec.toJson());
-    h["spec_hash"] = std::to_string(std::hash<std::string>{}(spec.toJson()));
+    h["spec_hash"] = fnv1a64Hex(spec.toJson());
     h["started"] = isoNow();
     h["host"] = hostName();
     h["cpu"] = cpuName();

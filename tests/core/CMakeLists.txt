@@ -11,3 +11,4 @@ imitate_add_test(core_velocity_model_test SOURCES velocity_model_test.cpp
   LIBS imitate::core nlohmann_json::nlohmann_json)
 imitate_add_test(core_modulated_ds_test SOURCES modulated_ds_test.cpp LIBS imitate::core)
 imitate_add_test(core_sshape_real_data_test SOURCES sshape_real_data_test.cpp LIBS imitate::core)
+imitate_add_test(core_stable_hash_test SOURCES stable_hash_test.cpp LIBS imitate::core)
