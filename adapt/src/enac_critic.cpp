@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
+#include <algorithm>
 #include <cmath>
 
 #include "imitate/core/error.hpp"
@@ -42,9 +43,9 @@ bool EnacCritic::solve(Eigen::Ref<Eigen::VectorXd> w, double* v) {
   const double lambda = ridge_ * (A_.trace() / (dim_ + 1)) + 1e-300;
   M_ = A_;
   M_.diagonal().array() += lambda;
-  Eigen::LDLT<Eigen::MatrixXd> ldlt(M_);
-  x_ = ldlt.solve(b_);
-  if (ldlt.info() != Eigen::Success || !x_.allFinite()) {
+  ldlt_.compute(M_);
+  x_ = ldlt_.solve(b_);
+  if (ldlt_.info() != Eigen::Success || !x_.allFinite()) {
     // Fall back to the pseudo-inverse by complete orthogonal decomposition.
     x_ = M_.completeOrthogonalDecomposition().solve(b_);
     if (!x_.allFinite()) x_.setZero();
@@ -74,15 +75,20 @@ double GradientConvergence::angle(const Eigen::Ref<const Eigen::VectorXd>& a,
 }
 
 bool GradientConvergence::push(const Eigen::Ref<const Eigen::VectorXd>& w) {
-  history_.push_back(w);
-  if (static_cast<int>(history_.size()) > window_ + 1) history_.pop_front();
-  if (static_cast<int>(history_.size()) < window_ + 1) return false;
-  streak_ = angle(history_.back(), history_.front()) <= epsilon_ ? streak_ + 1 : 0;
+  const int slots = window_ + 1;
+  if (static_cast<int>(ring_.size()) != slots) ring_.resize(slots);
+  const int newest = next_;
+  ring_[newest] = w;  // allocates only while a slot is new
+  next_ = (next_ + 1) % slots;
+  count_ = std::min(count_ + 1, slots);
+  if (count_ < slots) return false;
+  streak_ = angle(ring_[newest], ring_[next_]) <= epsilon_ ? streak_ + 1 : 0;
   return streak_ >= window_;
 }
 
 void GradientConvergence::reset() {
-  history_.clear();
+  count_ = 0;
+  next_ = 0;
   streak_ = 0;
 }
 

@@ -14,11 +14,13 @@ bool NacOptions::isValid(std::string* error) const {
     if (error) *error = m;
     return false;
   };
-  if (!(exploration >= 0.0 && std::isfinite(exploration))) return fail("nac: exploration must be >= 0");
+  if (!(exploration >= 0.0 && std::isfinite(exploration)))
+    return fail("nac: exploration must be >= 0");
   if (!(alpha_learn > 0.0 && alpha_learn <= 1.0)) return fail("nac: alpha_learn must be in (0, 1]");
   if (!(forget >= 0.0 && forget <= 1.0)) return fail("nac: forget must be in [0, 1]");
   if (window < 1) return fail("nac: window must be >= 1");
-  if (!(angle_epsilon > 0.0 && angle_epsilon <= M_PI)) return fail("nac: angle_epsilon must be in (0, pi]");
+  if (!(angle_epsilon > 0.0 && angle_epsilon <= M_PI))
+    return fail("nac: angle_epsilon must be in (0, pi]");
   if (!(discount > 0.0 && discount <= 1.0)) return fail("nac: discount must be in (0, 1]");
   if (!(ridge >= 0.0)) return fail("nac: ridge must be >= 0");
   if (!(max_step >= 0.0)) return fail("nac: max_step must be >= 0");
@@ -47,19 +49,29 @@ std::string fmt(double d) {
 }  // namespace
 
 void NacOptions::set(const std::string& key, const std::string& value) {
-  if (key == "exploration") exploration = parseDouble(key, value);
-  else if (key == "alpha_learn") alpha_learn = parseDouble(key, value);
-  else if (key == "forget") forget = parseDouble(key, value);
+  if (key == "exploration")
+    exploration = parseDouble(key, value);
+  else if (key == "alpha_learn")
+    alpha_learn = parseDouble(key, value);
+  else if (key == "forget")
+    forget = parseDouble(key, value);
   else if (key == "window") {
     const double d = parseDouble(key, value);
-    if (d != std::floor(d) || d < 1 || d > 1e6) throw InputError("option 'window' must be an integer >= 1");
+    if (d != std::floor(d) || d < 1 || d > 1e6)
+      throw InputError("option 'window' must be an integer >= 1");
     window = static_cast<int>(d);
-  } else if (key == "angle_epsilon") angle_epsilon = parseDouble(key, value);
-  else if (key == "discount") discount = parseDouble(key, value);
-  else if (key == "ridge") ridge = parseDouble(key, value);
-  else if (key == "shared_critic") shared_critic = parseBool(key, value);
-  else if (key == "max_step") max_step = parseDouble(key, value);
-  else if (key == "explore_until_duration") explore_until_duration = parseBool(key, value);
+  } else if (key == "angle_epsilon")
+    angle_epsilon = parseDouble(key, value);
+  else if (key == "discount")
+    discount = parseDouble(key, value);
+  else if (key == "ridge")
+    ridge = parseDouble(key, value);
+  else if (key == "shared_critic")
+    shared_critic = parseBool(key, value);
+  else if (key == "max_step")
+    max_step = parseDouble(key, value);
+  else if (key == "explore_until_duration")
+    explore_until_duration = parseBool(key, value);
   else {
     std::string keys;
     for (const auto& kv : toMap()) keys += (keys.empty() ? "" : ", ") + kv.first;
@@ -108,14 +120,15 @@ Summary NacMethod::solveFrom(const Problem& problem, const Eigen::VectorXd& init
   const int groups = options_.shared_critic ? 1 : K;
   const int gdim = options_.shared_critic ? K * n : n;
   std::vector<EnacCritic> critics(groups, EnacCritic(gdim, options_.ridge));
-  std::vector<GradientConvergence> tests(groups,
-                                         GradientConvergence(options_.window, options_.angle_epsilon));
-  Eigen::VectorXd psi(gdim), w(gdim);
+  std::vector<GradientConvergence> tests(
+      groups, GradientConvergence(options_.window, options_.angle_epsilon));
+  Eigen::VectorXd psi(gdim), w(gdim), step(gdim);
   // The step cap is relative to the size of the model's velocity means.
   double mean_scale = 0.0;
   for (int k = 0; k < K; ++k) mean_scale += initial.segment(k * n, n).norm() / K;
   long updates = 0;
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor score_rows(K, n);  // the shared critic's score, row-major, reused every trial
 
   while (book.canTrial()) {
     policy.sample(rng, eps);
@@ -124,14 +137,15 @@ Summary NacMethod::solveFrom(const Problem& problem, const Eigen::VectorXd& init
     policy.score(eps, options_.discount, score);
     for (int g = 0; g < groups; ++g) {
       if (options_.shared_critic) {
-        psi = Eigen::Map<const Eigen::VectorXd>(RowMajor(score).data(), K * n);
+        score_rows = score;
+        psi = Eigen::Map<const Eigen::VectorXd>(score_rows.data(), K * n);
       } else {
         psi = score.row(g).transpose();
       }
       critics[g].add(psi, r.reward.total);
       critics[g].solve(w);
       if (!tests[g].push(w)) continue;
-      Eigen::VectorXd step = options_.alpha_learn * w;
+      step = options_.alpha_learn * w;
       if (options_.max_step > 0.0) {
         const double cap = options_.max_step * std::max(mean_scale, 1e-12);
         const double norm = step.norm() / (options_.shared_critic ? std::sqrt(double(K)) : 1.0);

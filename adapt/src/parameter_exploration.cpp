@@ -56,10 +56,14 @@ bool ExplorationOptions::isValid(std::string* error) const {
 }
 
 bool ExplorationOptions::set(const std::string& key, const std::string& value) {
-  if (key == "exploration") exploration = option_text::toDouble(key, value);
-  else if (key == "isotropic") isotropic = option_text::toBool(key, value);
-  else if (key == "sigma") sigma = option_text::toDouble(key, value);
-  else return false;
+  if (key == "exploration")
+    exploration = option_text::toDouble(key, value);
+  else if (key == "isotropic")
+    isotropic = option_text::toBool(key, value);
+  else if (key == "sigma")
+    sigma = option_text::toDouble(key, value);
+  else
+    return false;
   return true;
 }
 
@@ -101,6 +105,12 @@ GaussianSampler::GaussianSampler(const Eigen::MatrixXd& covariance) : cov_(covar
 
 void GaussianSampler::sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const {
   Eigen::VectorXd z(cov_.rows());
+  sample(rng, out, z);
+}
+
+void GaussianSampler::sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out,
+                             Eigen::Ref<Eigen::VectorXd> z) const {
+  checkSize("GaussianSampler::sample z", cov_.rows(), z.size());
   for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = rng.normal();
   out.noalias() = factor_ * z;
 }

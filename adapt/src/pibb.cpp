@@ -28,12 +28,18 @@ bool PibbOptions::isValid(std::string* error) const {
 void PibbOptions::set(const std::string& key, const std::string& value) {
   using namespace option_text;
   if (explore.set(key, value)) return;
-  if (key == "population") population = toInt(key, value, 2);
-  else if (key == "eliteness") eliteness = toDouble(key, value);
-  else if (key == "adapt_covariance") adapt_covariance = toBool(key, value);
-  else if (key == "covariance_floor") covariance_floor = toDouble(key, value);
-  else if (key == "decay") decay = toDouble(key, value);
-  else unknownKey("pibb", key, toMap());
+  if (key == "population")
+    population = toInt(key, value, 2);
+  else if (key == "eliteness")
+    eliteness = toDouble(key, value);
+  else if (key == "adapt_covariance")
+    adapt_covariance = toBool(key, value);
+  else if (key == "covariance_floor")
+    covariance_floor = toDouble(key, value);
+  else if (key == "decay")
+    decay = toDouble(key, value);
+  else
+    unknownKey("pibb", key, toMap());
 }
 
 std::map<std::string, std::string> PibbOptions::toMap() const {
@@ -68,7 +74,7 @@ Summary PibbMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
 
   Eigen::VectorXd mean = problem.initialParameters();
   Eigen::MatrixXd eps(P, M);
-  Eigen::VectorXd theta(P), cost(M), w(M);
+  Eigen::VectorXd theta(P), cost(M), w(M), z(P);
   long updates = 0;
   bool stop = false;
   while (!stop && book.canTrial()) {
@@ -77,7 +83,7 @@ Summary PibbMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
         stop = true;
         break;
       }
-      sampler.sample(rng, eps.col(i));
+      sampler.sample(rng, eps.col(i), z);
       theta = mean + eps.col(i);
       const Rollout& r = problem.evaluate(theta, *ws);
       cost[i] = -r.reward.total;
@@ -111,7 +117,8 @@ Summary PibbMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
       cov = 0.5 * (cov + cov.transpose());
       sampler = GaussianSampler(cov);
     } else if (options_.decay < 1.0) {
-      const double f = std::max(std::pow(options_.decay, double(updates)), options_.covariance_floor);
+      const double f =
+          std::max(std::pow(options_.decay, double(updates)), options_.covariance_floor);
       cov = f * cov0;
       sampler = GaussianSampler(cov);
     }

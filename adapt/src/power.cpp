@@ -22,9 +22,12 @@ bool PowerOptions::isValid(std::string* error) const {
 void PowerOptions::set(const std::string& key, const std::string& value) {
   using namespace option_text;
   if (explore.set(key, value)) return;
-  if (key == "importance") importance = toInt(key, value, 1);
-  else if (key == "beta") beta = toDouble(key, value);
-  else unknownKey("power", key, toMap());
+  if (key == "importance")
+    importance = toInt(key, value, 1);
+  else if (key == "beta")
+    beta = toDouble(key, value);
+  else
+    unknownKey("power", key, toMap());
 }
 
 std::map<std::string, std::string> PowerOptions::toMap() const {
@@ -56,10 +59,10 @@ Summary PowerMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
   std::vector<Kept> kept;  // sorted best first (ties: the earlier trial first)
   kept.reserve(options_.importance + 1);
   Eigen::VectorXd mean = problem.initialParameters();
-  Eigen::VectorXd eps(P), theta(P), step(P);
+  Eigen::VectorXd eps(P), theta(P), step(P), z(P);
   long trial = 0;
   while (book.canTrial()) {
-    sampler.sample(rng, eps);
+    sampler.sample(rng, eps, z);
     theta = mean + eps;
     const Rollout& r = problem.evaluate(theta, *ws);
     ++trial;
@@ -67,8 +70,8 @@ Summary PowerMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
     if (book.recordTrial(theta, r)) break;
     if (!std::isfinite(reward)) continue;
     // Insert into the importance set.
-    const auto pos = std::find_if(kept.begin(), kept.end(),
-                                  [&](const Kept& k) { return reward > k.reward; });
+    const auto pos =
+        std::find_if(kept.begin(), kept.end(), [&](const Kept& k) { return reward > k.reward; });
     if (static_cast<int>(pos - kept.begin()) < options_.importance) {
       kept.insert(pos, Kept{reward, trial, theta});
       if (static_cast<int>(kept.size()) > options_.importance) kept.pop_back();

@@ -4,8 +4,9 @@
 // expected return (compatible function approximation), v the value of the start state.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <deque>
+#include <vector>
 
 namespace imitate {
 
@@ -33,6 +34,7 @@ class EnacCritic {
   double ridge_;
   long episodes_ = 0;
   Eigen::MatrixXd A_, M_;
+  Eigen::LDLT<Eigen::MatrixXd> ldlt_;  // kept so that solve() reuses its storage per episode
   Eigen::VectorXd b_, phi_, x_;
 };
 
@@ -52,7 +54,11 @@ class GradientConvergence {
  private:
   int window_;
   double epsilon_;
-  std::deque<Eigen::VectorXd> history_;
+  // The last window + 1 estimates, in a ring whose slots are reused (no allocation per push):
+  // next_ is the slot the next push overwrites, which is the oldest once count_ = window + 1.
+  std::vector<Eigen::VectorXd> ring_;
+  int count_ = 0;
+  int next_ = 0;
   int streak_ = 0;
 };
 

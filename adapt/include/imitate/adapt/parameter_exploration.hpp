@@ -45,6 +45,9 @@ class GaussianSampler {
   const Eigen::MatrixXd& factor() const { return factor_; }
   /// out (dim) = L z with z ~ N(0, I) drawn from rng (dim normal draws, in order).
   void sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const;
+  /// The same draw with the caller's scratch `z` (dim) for the normals: no allocation, for
+  /// per-trial loops.
+  void sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out, Eigen::Ref<Eigen::VectorXd> z) const;
 
  private:
   Eigen::MatrixXd cov_, factor_;
