@@ -23,17 +23,3 @@ imitate_add_library(baselines
   PUBLIC_DEPS imitate::core imitate::collision
   PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads
     $<BUILD_INTERFACE:imitate_ompl_deps>)
-
-# The measurement driver (not installed, not a test; build it by name). It builds problems with
-# imitate::experiments like the CLI does; the library itself never links experiments.
-add_executable(baseline_driver EXCLUDE_FROM_ALL tools/baseline_driver.cpp)
-target_link_libraries(baseline_driver PRIVATE imitate_baselines imitate_experiments)
-imitate_warnings(baseline_driver)
-
-# The OMPL measurement driver (not installed, not a test; build it by name). It compiles
-# experiments/src/hybrid_methods.cpp itself as long as imitate_experiments does not list it.
-add_executable(ompl_driver EXCLUDE_FROM_ALL tools/ompl_driver.cpp)
-target_sources(ompl_driver PRIVATE
-  "$<$<NOT:$<IN_LIST:src/hybrid_methods.cpp,$<TARGET_PROPERTY:imitate_experiments,SOURCES>>>:${PROJECT_SOURCE_DIR}/experiments/src/hybrid_methods.cpp>")
-target_link_libraries(ompl_driver PRIVATE imitate_baselines imitate_experiments)
-imitate_warnings(ompl_driver)

@@ -19,6 +19,7 @@ function(imitate_add_test name)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
+add_subdirectory(support)
 add_subdirectory(core)
 add_subdirectory(collision)
 add_subdirectory(adapt)

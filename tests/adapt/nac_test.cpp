@@ -5,16 +5,16 @@
 #include <gtest/gtest.h>
 
 #include "imitate/core/error.hpp"
-#include "imitate/experiments/problem_setup.hpp"
+#include "support/default_problem.hpp"
 
 namespace imitate {
 namespace {
 
 std::shared_ptr<const Problem> defaultProblem(int start_index, DsMode mode = DsMode::kModulated) {
-  ProblemSetup s;
+  test::DefaultProblemSetup s;
   s.start_index = start_index;
   s.options.ds.mode = mode;
-  return resolveProblem(s).problem;
+  return test::defaultProblem(s).problem;
 }
 
 TEST(NacOptions, DefaultsAreValidAndSetValidates) {
@@ -63,7 +63,8 @@ TEST(NacMethod, SameSeedSameTrialsBitForBit) {
   Budget budget;
   budget.max_trials = 300;
   Rng a(42), b(42), c(43);
-  const Summary s1 = nac.solve(*p, budget, a), s2 = nac.solve(*p, budget, b), s3 = nac.solve(*p, budget, c);
+  const Summary s1 = nac.solve(*p, budget, a), s2 = nac.solve(*p, budget, b),
+                s3 = nac.solve(*p, budget, c);
   ASSERT_EQ(s1.history.size(), s2.history.size());
   for (size_t i = 0; i < s1.history.size(); ++i) {
     ASSERT_EQ(s1.history[i].reward, s2.history[i].reward) << i;  // bit for bit

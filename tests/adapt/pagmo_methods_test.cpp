@@ -14,11 +14,11 @@
 #include <sstream>
 #include <thread>
 
-#include "baselines/quadratic_problem.hpp"
 #include "imitate/adapt/adapt_registry.hpp"
 #include "imitate/adapt/nac.hpp"
 #include "imitate/core/error.hpp"
-#include "imitate/experiments/problem_setup.hpp"
+#include "support/default_problem.hpp"
+#include "support/quadratic_problem.hpp"
 
 namespace imitate {
 namespace {
@@ -26,7 +26,7 @@ namespace {
 using ::testing::HasSubstr;
 
 std::shared_ptr<const Problem> quadraticProblem(double epsilon = 1e-3) {
-  const auto c = testing_baselines::makeQuadraticCase();
+  const auto c = test::makeQuadraticCase();
   ProblemOptions o = c.problem->options();
   o.reward.c1 = 0.0;
   o.success_epsilon = epsilon;
@@ -35,9 +35,9 @@ std::shared_ptr<const Problem> quadraticProblem(double epsilon = 1e-3) {
 }
 
 std::shared_ptr<const Problem> sceneProblem(int start) {
-  ProblemSetup s;
+  test::DefaultProblemSetup s;
   s.start_index = start;
-  return resolveProblem(s).problem;
+  return test::defaultProblem(s).problem;
 }
 
 PagmoMethod method(const std::string& algorithm, std::map<std::string, std::string> options = {}) {
@@ -116,7 +116,8 @@ TEST(PagmoMethod, SucceedsOnTheDefaultSceneWhereTheDsAloneFails) {
         Budget budget;
         budget.max_trials = 2000;
         const Summary s = m.solve(*p, budget, rng);
-        EXPECT_EQ(s.status, Status::kSuccess) << algo << " start " << start << ": " << s.briefReport();
+        EXPECT_EQ(s.status, Status::kSuccess)
+            << algo << " start " << start << ": " << s.briefReport();
         EXPECT_EQ(s.first_success_trial, s.trials);
         ASSERT_TRUE(s.final_rollout.has_value());
         EXPECT_TRUE(s.final_rollout->success);
@@ -147,7 +148,8 @@ TEST(PagmoMethod, RestartsWhenPagmoStopsOnItsOwnAndKeepsTheBudget) {
     budget.max_trials = 1500;
     Rng rng(2);
     // xNES shrinks its step more slowly than CMA-ES: a coarser xtol makes it stop within budget.
-    const Summary s = method(algo, {{"xtol", algo == "cmaes" ? "1e-4" : "1e-2"}}).solve(*p, budget, rng);
+    const Summary s =
+        method(algo, {{"xtol", algo == "cmaes" ? "1e-4" : "1e-2"}}).solve(*p, budget, rng);
     EXPECT_EQ(s.trials, 1500) << algo;
     EXPECT_EQ(s.status, Status::kBudgetExhausted) << algo;
     EXPECT_GT(s.properties.at("restarts"), 0.0) << algo;
@@ -162,7 +164,8 @@ TEST(PagmoMethod, SameSeedSameResultBitForBit) {
     budget.max_trials = 60;
     Rng a(11), b(11), c(12);
     const PagmoMethod m = method(algo);
-    const Summary s1 = m.solve(*p, budget, a), s2 = m.solve(*p, budget, b), s3 = m.solve(*p, budget, c);
+    const Summary s1 = m.solve(*p, budget, a), s2 = m.solve(*p, budget, b),
+                  s3 = m.solve(*p, budget, c);
     ASSERT_EQ(s1.history.size(), s2.history.size());
     for (size_t i = 0; i < s1.history.size(); ++i)
       ASSERT_EQ(s1.history[i].reward, s2.history[i].reward) << algo << " " << i;
@@ -184,8 +187,14 @@ TEST(AdaptRegistry, ConcurrentSolvesMatchSequentialOnes) {
       Rng rng(static_cast<std::uint64_t>(20 + i));
       seq[i] = m->solve(*p, budget, rng);
     }
-    std::thread t0([&] { Rng rng(20); par[0] = m->solve(*p, budget, rng); });
-    std::thread t1([&] { Rng rng(21); par[1] = m->solve(*p, budget, rng); });
+    std::thread t0([&] {
+      Rng rng(20);
+      par[0] = m->solve(*p, budget, rng);
+    });
+    std::thread t1([&] {
+      Rng rng(21);
+      par[1] = m->solve(*p, budget, rng);
+    });
     t0.join();
     t1.join();
     for (int i = 0; i < 2; ++i) {

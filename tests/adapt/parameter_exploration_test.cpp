@@ -7,16 +7,16 @@
 #include <gtest/gtest.h>
 
 #include "imitate/core/error.hpp"
-#include "imitate/experiments/problem_setup.hpp"
+#include "support/default_problem.hpp"
 
 namespace imitate {
 namespace {
 
 std::shared_ptr<const Problem> sceneProblem() {
   static const std::shared_ptr<const Problem> p = [] {
-    ProblemSetup s;
+    test::DefaultProblemSetup s;
     s.start_index = 9;
-    return resolveProblem(s).problem;
+    return test::defaultProblem(s).problem;
   }();
   return p;
 }
@@ -35,7 +35,8 @@ TEST(ParameterCovariance, IsBlockDiagonalConditionalCovarianceTimesScaleSquared)
     const Eigen::VectorXd Svt = S.block(1, 0, n, 1);
     const Eigen::MatrixXd cond = Svv - Svt * Svt.transpose() / S(0, 0);
     const Eigen::MatrixXd block = cov.block(k * n, k * n, n, n);
-    EXPECT_LT((block - 6.25 * cond).cwiseAbs().maxCoeff(), 1e-12 * (1.0 + cond.cwiseAbs().maxCoeff()))
+    EXPECT_LT((block - 6.25 * cond).cwiseAbs().maxCoeff(),
+              1e-12 * (1.0 + cond.cwiseAbs().maxCoeff()))
         << "component " << k;
     for (int l = 0; l < K; ++l)
       if (l != k) {

@@ -6,9 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "baselines/quadratic_problem.hpp"
 #include "imitate/core/error.hpp"
-#include "imitate/experiments/problem_setup.hpp"
+#include "support/default_problem.hpp"
+#include "support/quadratic_problem.hpp"
 
 namespace imitate {
 namespace {
@@ -18,7 +18,7 @@ using ::testing::HasSubstr;
 // The baselines' quadratic case (no arm, no contact, profile-only DS: q_N is affine in the means)
 // with c1 = 0, so reward = -c2 |q_N - goal|, and a small success epsilon.
 std::shared_ptr<const Problem> quadraticProblem(double epsilon = 1e-3) {
-  const auto c = testing_baselines::makeQuadraticCase();
+  const auto c = test::makeQuadraticCase();
   ProblemOptions o = c.problem->options();
   o.reward.c1 = 0.0;
   o.success_epsilon = epsilon;
@@ -27,9 +27,9 @@ std::shared_ptr<const Problem> quadraticProblem(double epsilon = 1e-3) {
 }
 
 std::shared_ptr<const Problem> sceneProblem(int start) {
-  ProblemSetup s;
+  test::DefaultProblemSetup s;
   s.start_index = start;
-  return resolveProblem(s).problem;
+  return test::defaultProblem(s).problem;
 }
 
 TEST(PowerOptions, DefaultsAreValidAndSetValidates) {
@@ -119,9 +119,11 @@ TEST(PowerMethod, SameSeedSameResultBitForBit) {
   budget.max_trials = 60;
   Rng a(11), b(11), c(12);
   const PowerMethod m;
-  const Summary s1 = m.solve(*p, budget, a), s2 = m.solve(*p, budget, b), s3 = m.solve(*p, budget, c);
+  const Summary s1 = m.solve(*p, budget, a), s2 = m.solve(*p, budget, b),
+                s3 = m.solve(*p, budget, c);
   ASSERT_EQ(s1.history.size(), s2.history.size());
-  for (size_t i = 0; i < s1.history.size(); ++i) ASSERT_EQ(s1.history[i].reward, s2.history[i].reward) << i;
+  for (size_t i = 0; i < s1.history.size(); ++i)
+    ASSERT_EQ(s1.history[i].reward, s2.history[i].reward) << i;
   EXPECT_EQ(s1.final_params, s2.final_params);
   EXPECT_NE(s1.final_params, s3.final_params);
 }

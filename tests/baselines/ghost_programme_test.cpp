@@ -7,23 +7,23 @@
 
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/random.hpp"
-#include "imitate/experiments/problem_setup.hpp"
-#include "quadratic_problem.hpp"
+#include "support/default_problem.hpp"
+#include "support/quadratic_problem.hpp"
 
 namespace imitate {
 namespace {
 
 struct SceneCase {
-  ResolvedProblem rp;
+  test::DefaultProblem rp;
   std::shared_ptr<const CollisionWorld> world;
 };
 
 const SceneCase& scene() {
   static const SceneCase c = [] {
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = 15;
     SceneCase s;
-    s.rp = resolveProblem(setup);
+    s.rp = test::defaultProblem(setup);
     s.world = std::make_shared<const CollisionWorld>(*s.rp.scene);
     return s;
   }();
@@ -31,7 +31,7 @@ const SceneCase& scene() {
 }
 
 TEST(GhostProgramme, WithoutClearanceSourceOnlyTheFinalDistanceIsConstrained) {
-  const auto c = testing_baselines::makeQuadraticCase();
+  const auto c = test::makeQuadraticCase();
   const GhostProgramme gp(*c.problem, nullptr);
   EXPECT_EQ(gp.constraints(), 1);
   EXPECT_FALSE(gp.hasClearance());

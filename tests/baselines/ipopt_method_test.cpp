@@ -13,15 +13,15 @@
 #include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
-#include "imitate/experiments/problem_setup.hpp"
-#include "quadratic_problem.hpp"
+#include "support/default_problem.hpp"
+#include "support/quadratic_problem.hpp"
 
 namespace imitate {
 namespace {
 
+using test::makeQuadraticCase;
+using test::QuadraticCase;
 using ::testing::HasSubstr;
-using testing_baselines::makeQuadraticCase;
-using testing_baselines::QuadraticCase;
 
 const QuadraticCase& quadratic() {
   static const QuadraticCase c = makeQuadraticCase();
@@ -29,17 +29,17 @@ const QuadraticCase& quadratic() {
 }
 
 struct SceneCase {
-  ResolvedProblem rp;
+  test::DefaultProblem rp;
   std::shared_ptr<const CollisionWorld> world;
 };
 
 // The default scene from start 15, where the DS alone collides with the plate.
 const SceneCase& scene() {
   static const SceneCase c = [] {
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = 15;
     SceneCase s;
-    s.rp = resolveProblem(setup);
+    s.rp = test::defaultProblem(setup);
     s.world = std::make_shared<const CollisionWorld>(*s.rp.scene);
     return s;
   }();

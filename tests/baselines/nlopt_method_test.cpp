@@ -14,15 +14,15 @@
 #include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
-#include "imitate/experiments/problem_setup.hpp"
-#include "quadratic_problem.hpp"
+#include "support/default_problem.hpp"
+#include "support/quadratic_problem.hpp"
 
 namespace imitate {
 namespace {
 
+using test::makeQuadraticCase;
+using test::QuadraticCase;
 using ::testing::HasSubstr;
-using testing_baselines::makeQuadraticCase;
-using testing_baselines::QuadraticCase;
 
 const QuadraticCase& quadratic() {
   static const QuadraticCase c = makeQuadraticCase();
@@ -30,11 +30,11 @@ const QuadraticCase& quadratic() {
 }
 
 // The default scene from start 15, where the DS alone collides with the plate.
-const ResolvedProblem& sceneProblem() {
-  static const ResolvedProblem rp = [] {
-    ProblemSetup setup;
+const test::DefaultProblem& sceneProblem() {
+  static const test::DefaultProblem rp = [] {
+    test::DefaultProblemSetup setup;
     setup.start_index = 15;
-    return resolveProblem(setup);
+    return test::defaultProblem(setup);
   }();
   return rp;
 }
@@ -423,7 +423,7 @@ TEST(NloptMethod, ConvergesWithoutSuccessIsConverged) {
 // ---- the default scene ----------------------------------------------------------------------
 
 TEST(NloptMethod, CobylaFindsACollisionFreeSuccessWhereTheDsAloneFails) {
-  const ResolvedProblem& rp = sceneProblem();
+  const test::DefaultProblem& rp = sceneProblem();
   const Problem& p = *rp.problem;
   auto ws = p.makeWorkspace();
   ASSERT_FALSE(p.evaluate(p.initialParameters(), *ws).success) << "the DS alone succeeds";

@@ -13,13 +13,13 @@
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/random.hpp"
-#include "imitate/experiments/problem_setup.hpp"
+#include "support/default_problem.hpp"
 
 namespace imitate {
 namespace {
 
 struct Case {
-  ResolvedProblem rp;
+  test::DefaultProblem rp;
   std::shared_ptr<const CollisionWorld> world;
 };
 
@@ -27,10 +27,10 @@ const Case& blocked(int start) {
   static std::map<int, Case> cases;
   auto it = cases.find(start);
   if (it == cases.end()) {
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = start;
     Case c;
-    c.rp = resolveProblem(setup);
+    c.rp = test::defaultProblem(setup);
     c.world = std::make_shared<const CollisionWorld>(*c.rp.scene);
     it = cases.emplace(start, std::move(c)).first;
   }
@@ -44,7 +44,8 @@ bool pathIsClean(const CollisionWorld& world, const Eigen::MatrixXd& path, doubl
     if (world.collides(path.col(i), ws)) return false;
     if (i == 0) continue;
     const Eigen::VectorXd dq = path.col(i) - path.col(i - 1);
-    const int sub = static_cast<int>(std::ceil(omplDisplacementBound(world.leverArms(), dq) / resolution));
+    const int sub =
+        static_cast<int>(std::ceil(omplDisplacementBound(world.leverArms(), dq) / resolution));
     for (int s = 1; s < sub; ++s)
       if (world.collides(path.col(i - 1) + (static_cast<double>(s) / sub) * dq, ws)) return false;
   }
@@ -80,7 +81,8 @@ TEST(OmplMethod, EveryListedPlannerFindsAPathThatRechecksCleanTenTimesFiner) {
       const auto t0 = std::chrono::steady_clock::now();
       const OmplPlan plan = m.plan(*c.rp.problem, 7);
       EXPECT_LT(seconds(t0), o.planning_time + o.simplify_time + 1.0) << planner;
-      ASSERT_EQ(plan.status, Status::kSuccess) << planner << " from " << start << ": " << plan.message;
+      ASSERT_EQ(plan.status, Status::kSuccess)
+          << planner << " from " << start << ": " << plan.message;
       ASSERT_GE(plan.path.cols(), 2);
       EXPECT_TRUE(plan.path.col(0).isApprox(c.rp.problem->start()));
       EXPECT_TRUE(plan.path.col(plan.path.cols() - 1).isApprox(c.rp.problem->goal()));
@@ -182,7 +184,8 @@ TEST(OmplMethod, ProjectedAndDirectScoringRecordOneTrialEach) {
 }
 
 // A posture of the world that collides, found by a seeded search.
-Eigen::VectorXd collidingPosture(const CollisionWorld& world, const Problem& p, std::uint64_t seed) {
+Eigen::VectorXd collidingPosture(const CollisionWorld& world, const Problem& p,
+                                 std::uint64_t seed) {
   Rng rng(seed);
   auto ws = world.makeWorkspace();
   const JointLimits& lim = p.ds().limits();
@@ -199,7 +202,7 @@ TEST(OmplMethod, StartOrGoalInCollisionFailsAtOnce) {
   const Case& c = blocked(9);
   const Eigen::VectorXd bad = collidingPosture(*c.world, *c.rp.problem, 5);
   for (bool bad_start : {true, false}) {
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = 9;
     setup.contact = "none";  // the Problem itself would refuse an infeasible start
     if (bad_start) {
@@ -208,7 +211,7 @@ TEST(OmplMethod, StartOrGoalInCollisionFailsAtOnce) {
     } else {
       setup.goal = bad;
     }
-    const ResolvedProblem rp = resolveProblem(setup);
+    const test::DefaultProblem rp = test::defaultProblem(setup);
     OmplOptions o;
     o.planning_time = 30.0;
     const OmplMethod m(o, c.world);
@@ -238,8 +241,10 @@ TEST(OmplMethod, BadNamesAndOptionsListTheValidOnes) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("planning_time"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"objective", "short"}}, c.world), InputError);
-  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"planning_time", "0"}}, c.world), InputError);
+  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"objective", "short"}}, c.world),
+               InputError);
+  EXPECT_THROW(makeBaselineMethod("ompl:RRTConnect", {{"planning_time", "0"}}, c.world),
+               InputError);
   {  // without a world the name and options validate, solving is refused
     auto bare = makeBaselineMethod("ompl:RRTConnect", {}, nullptr);
     ASSERT_NE(bare, nullptr);
@@ -252,7 +257,8 @@ TEST(OmplMethod, BadNamesAndOptionsListTheValidOnes) {
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "ompl:KPIECE1:direct");
   EXPECT_EQ(m->options().at("objective"), "nominal");
-  EXPECT_EQ(makeBaselineMethod("ompl:RRTConnect", {}, c.world)->name(), "ompl:RRTConnect:projected");
+  EXPECT_EQ(makeBaselineMethod("ompl:RRTConnect", {}, c.world)->name(),
+            "ompl:RRTConnect:projected");
   // toMap round-trips through set.
   OmplOptions a, b;
   a.planning_time = 0.25;

@@ -5,8 +5,10 @@ imitate_add_test(collision_scene_test SOURCES scene_test.cpp
   LIBS imitate::collision nlohmann_json::nlohmann_json)
 imitate_add_test(collision_geometry_bounds_test SOURCES geometry_bounds_test.cpp LIBS imitate::core)
 target_link_libraries(collision_geometry_bounds_test PRIVATE Eigen3::Eigen)
-imitate_add_test(collision_world_test SOURCES collision_world_test.cpp alloc_counter.cpp
-  LIBS imitate::collision)
-imitate_add_test(collision_scene_contact_test SOURCES scene_contact_test.cpp alloc_counter.cpp
-  LIBS imitate::collision Threads::Threads)
+imitate_add_test(collision_world_test SOURCES collision_world_test.cpp
+  LIBS imitate::collision imitate_test_support)
+imitate_add_test(collision_scene_contact_test SOURCES scene_contact_test.cpp
+  LIBS imitate::collision imitate_test_support Threads::Threads)
 target_link_libraries(collision_world_test PRIVATE Threads::Threads)
+imitate_add_test(collision_problem_allocation_test SOURCES problem_allocation_test.cpp
+  LIBS imitate::collision imitate_test_support)

@@ -9,9 +9,9 @@
 
 #include <thread>
 
-#include "alloc_counter.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/random.hpp"
+#include "support/alloc_counter.hpp"
 
 namespace imitate {
 namespace {

@@ -11,11 +11,11 @@
 #include <iostream>
 #include <thread>
 
-#include "alloc_counter.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/modulated_ds.hpp"
 #include "imitate/core/random.hpp"
+#include "support/alloc_counter.hpp"
 
 namespace imitate {
 namespace {

@@ -8,3 +8,4 @@ imitate_add_test(experiments_experiment_spec_test SOURCES experiment_spec_test.c
 imitate_add_test(experiments_runner_test SOURCES runner_test.cpp LIBS imitate::experiments nlohmann_json::nlohmann_json)
 add_dependencies(experiments_runner_test imitate)
 imitate_add_test(experiments_problem_setup_test SOURCES problem_setup_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_hybrid_methods_test SOURCES hybrid_methods_test.cpp LIBS imitate::experiments)

@@ -22,7 +22,7 @@
 #include "imitate/core/problem.hpp"
 
 namespace imitate {
-namespace testing_baselines {
+namespace test {
 
 struct QuadraticCase {
   std::shared_ptr<const Problem> problem;
@@ -86,5 +86,5 @@ inline QuadraticCase makeQuadraticCase() {
   return c;
 }
 
-}  // namespace testing_baselines
+}  // namespace test
 }  // namespace imitate

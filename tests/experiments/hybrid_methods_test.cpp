@@ -34,8 +34,11 @@ const Case& scene(int start) {
 TEST(OmplHybrid, NamesAndOptions) {
   EXPECT_EQ(hybridMethodNames(), std::vector<std::string>{"ompl+nac"});
   EXPECT_EQ(makeHybridMethod("nac", {}, scene(9).world), nullptr);
-  auto m = makeHybridMethod("ompl+nac", {{"planner", "PRMstar"}, {"planning_time", "0.2"},
-                                         {"nac.exploration", "2"}, {"ompl.clearance", "0.01"}},
+  auto m = makeHybridMethod("ompl+nac",
+                            {{"planner", "PRMstar"},
+                             {"planning_time", "0.2"},
+                             {"nac.exploration", "2"},
+                             {"ompl.clearance", "0.01"}},
                             scene(9).world);
   ASSERT_NE(m, nullptr);
   EXPECT_EQ(m->name(), "ompl+nac");
@@ -66,7 +69,8 @@ TEST(OmplHybrid, OneBudgetOneSummary) {
   EXPECT_LE(s.trials, 40);
   EXPECT_LE(s.rollouts, 40);
   EXPECT_EQ(static_cast<long>(s.history.size()), s.trials);
-  for (std::size_t i = 0; i < s.history.size(); ++i) EXPECT_EQ(s.history[i].trial, static_cast<long>(i) + 1);
+  for (std::size_t i = 0; i < s.history.size(); ++i)
+    EXPECT_EQ(s.history[i].trial, static_cast<long>(i) + 1);
   EXPECT_EQ(s.properties.at("hybrid_seeded_from_plan"), 0.0);
   EXPECT_EQ(s.properties.at("ompl.path_found"), 0.0);
 
