@@ -2,6 +2,7 @@ imitate_add_library(core
   SOURCES
     src/error.cpp
     src/option_schema.cpp
+    src/stable_hash.cpp
     src/random.cpp
     src/arm_model.cpp
     src/hoap3.cpp

@@ -90,6 +90,7 @@ Summary NacMethod::solveFrom(const Problem& problem, const Eigen::VectorXd& init
   for (int k = 0; k < K; ++k) mean_scale += initial.segment(k * n, n).norm() / K;
   long updates = 0;
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  RowMajor score_rows(K, n);  // the shared critic's score, row-major, reused every trial
 
   while (book.canTrial()) {
     policy.sample(rng, eps);
@@ -98,14 +99,15 @@ Summary NacMethod::solveFrom(const Problem& problem, const Eigen::VectorXd& init
     policy.score(eps, options_.discount, score);
     for (int g = 0; g < groups; ++g) {
       if (options_.shared_critic) {
-        psi = Eigen::Map<const Eigen::VectorXd>(RowMajor(score).data(), K * n);
+        score_rows = score;
+        psi = Eigen::Map<const Eigen::VectorXd>(score_rows.data(), K * n);
       } else {
         psi = score.row(g).transpose();
       }
       critics[g].add(psi, r.reward.total);
       critics[g].solve(w);
       if (!tests[g].push(w)) continue;
-      Eigen::VectorXd step = options_.alpha_learn * w;
+      step = options_.alpha_learn * w;
       if (options_.max_step > 0.0) {
         const double cap = options_.max_step * std::max(mean_scale, 1e-12);
         const double norm = step.norm() / (options_.shared_critic ? std::sqrt(double(K)) : 1.0);

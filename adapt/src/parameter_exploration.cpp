@@ -69,6 +69,12 @@ GaussianSampler::GaussianSampler(const Eigen::MatrixXd& covariance) : cov_(covar
 
 void GaussianSampler::sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out) const {
   Eigen::VectorXd z(cov_.rows());
+  sample(rng, out, z);
+}
+
+void GaussianSampler::sample(Rng& rng, Eigen::Ref<Eigen::VectorXd> out,
+                             Eigen::Ref<Eigen::VectorXd> z) const {
+  checkSize("GaussianSampler::sample z", cov_.rows(), z.size());
   for (Eigen::Index i = 0; i < z.size(); ++i) z[i] = rng.normal();
   out.noalias() = factor_ * z;
 }

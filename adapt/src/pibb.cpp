@@ -65,7 +65,7 @@ Summary PibbMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
 
   Eigen::VectorXd mean = problem.initialParameters();
   Eigen::MatrixXd eps(P, M);
-  Eigen::VectorXd theta(P), cost(M), w(M);
+  Eigen::VectorXd theta(P), cost(M), w(M), z(P);
   long updates = 0;
   bool stop = false;
   while (!stop && book.canTrial()) {
@@ -74,7 +74,7 @@ Summary PibbMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
         stop = true;
         break;
       }
-      sampler.sample(rng, eps.col(i));
+      sampler.sample(rng, eps.col(i), z);
       theta = mean + eps.col(i);
       const Rollout& r = problem.evaluate(theta, *ws);
       cost[i] = -r.reward.total;
@@ -108,7 +108,8 @@ Summary PibbMethod::solve(const Problem& problem, const Budget& budget, Rng& rng
       cov = 0.5 * (cov + cov.transpose());
       sampler = GaussianSampler(cov);
     } else if (options_.decay < 1.0) {
-      const double f = std::max(std::pow(options_.decay, double(updates)), options_.covariance_floor);
+      const double f =
+          std::max(std::pow(options_.decay, double(updates)), options_.covariance_floor);
       cov = f * cov0;
       sampler = GaussianSampler(cov);
     }

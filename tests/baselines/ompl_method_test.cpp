@@ -13,13 +13,13 @@
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/random.hpp"
-#include "imitate/experiments/problem_setup.hpp"
+#include "support/default_problem.hpp"
 
 namespace imitate {
 namespace {
 
 struct Case {
-  ResolvedProblem rp;
+  test::DefaultProblem rp;
   std::shared_ptr<const CollisionWorld> world;
 };
 
@@ -27,10 +27,10 @@ const Case& blocked(int start) {
   static std::map<int, Case> cases;
   auto it = cases.find(start);
   if (it == cases.end()) {
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = start;
     Case c;
-    c.rp = resolveProblem(setup);
+    c.rp = test::defaultProblem(setup);
     c.world = std::make_shared<const CollisionWorld>(*c.rp.scene);
     it = cases.emplace(start, std::move(c)).first;
   }
@@ -205,7 +205,7 @@ TEST(OmplMethod, StartOrGoalInCollisionFailsAtOnce) {
   const Case& c = blocked(9);
   const Eigen::VectorXd bad = collidingPosture(*c.world, *c.rp.problem, 5);
   for (bool bad_start : {true, false}) {
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = 9;
     if (bad_start) {
       setup.start_index = 0;
@@ -215,7 +215,7 @@ TEST(OmplMethod, StartOrGoalInCollisionFailsAtOnce) {
     }
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      (void)resolveProblem(setup);
+      (void)test::defaultProblem(setup);
       ADD_FAILURE() << "no throw";
     } catch (const InputError& e) {
       const std::string what = e.what();
@@ -247,10 +247,10 @@ TEST(OmplMethod, BadNamesAndOptionsListTheValidOnes) {
     auto m = makeBaselineMethod("ompl:RRTConnect", {});
     ASSERT_NE(m, nullptr);
     EXPECT_TRUE(m->requirements().contact_model);
-    ProblemSetup setup;
+    test::DefaultProblemSetup setup;
     setup.start_index = 9;
-    setup.contact = ContactChoice::kNone;
-    const ResolvedProblem free = resolveProblem(setup);
+    setup.contact = "none";
+    const test::DefaultProblem free = test::defaultProblem(setup);
     Rng rng(1);
     EXPECT_THROW(m->solve(*free.problem, Budget{}, rng), InputError);
   }

@@ -13,3 +13,4 @@ imitate_add_test(core_modulated_ds_test SOURCES modulated_ds_test.cpp LIBS imita
 imitate_add_test(core_sshape_real_data_test SOURCES sshape_real_data_test.cpp LIBS imitate::core)
 imitate_add_test(core_problem_test SOURCES problem_test.cpp LIBS imitate::core)
 imitate_add_test(core_option_schema_test SOURCES option_schema_test.cpp LIBS imitate::core)
+imitate_add_test(core_stable_hash_test SOURCES stable_hash_test.cpp LIBS imitate::core)
