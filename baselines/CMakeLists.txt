@@ -20,6 +20,7 @@ imitate_add_library(baselines
     src/ipopt_method.cpp
     src/baseline_registry.cpp
     src/ompl_method.cpp
+    src/ompl_planners.cpp
   PUBLIC_DEPS imitate::core imitate::collision
   PRIVATE_DEPS NLopt::nlopt PkgConfig::IPOPT Threads::Threads
     $<BUILD_INTERFACE:imitate_ompl_deps>)

@@ -270,10 +270,11 @@ void BM_RolloutSteps(benchmark::State& state) {
   if (obstacles > 0) contact = std::make_shared<SceneContactModel>(worldWith(obstacles));
   ProblemOptions o;
   o.ds.dt = (f.model.duration + o.ds.settle_time) / steps_wanted;
-  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, o, f.task.startPostures(f.arm)[11],
-                  f.task.goalPosture(f.arm), contact);
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, o,
+                  f.task.startPostures(f.arm)[11], f.task.goalPosture(f.arm), contact);
   auto ws = p.makeWorkspace();
-  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(p.initialParameters(), *ws).reward.total);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(p.evaluate(p.initialParameters(), *ws).reward.total);
   state.counters["steps"] = p.steps();
   state.counters["obstacles"] = obstacles;
   state.counters["rollouts/s"] =
@@ -285,6 +286,5 @@ BENCHMARK(BM_RolloutSteps)
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-
 
 BENCHMARK_MAIN();

@@ -34,13 +34,15 @@ void BM_DsRollout200(benchmark::State& state) {
   }
   state.counters["steps"] = ds.steps();
   state.counters["K"] = f.model.gmm.size();
-  state.counters["rollouts/s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["rollouts/s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_DsRollout200);
 
 void BM_GmrProfile(benchmark::State& state) {
   const auto& f = fixture();
-  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{}, f.start, f.goal);
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{}, f.start,
+                  f.goal);
   Eigen::MatrixXd out(p.dim(), p.steps());
   for (auto _ : state) {
     p.profile(p.initialParameters(), out);
@@ -51,10 +53,13 @@ BENCHMARK(BM_GmrProfile);
 
 void BM_ProblemEvaluateNoContact(benchmark::State& state) {
   const auto& f = fixture();
-  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{}, f.start, f.goal);
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{}, f.start,
+                  f.goal);
   auto ws = p.makeWorkspace();
-  for (auto _ : state) benchmark::DoNotOptimize(p.evaluate(p.initialParameters(), *ws).reward.total);
-  state.counters["rollouts/s"] = benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(p.evaluate(p.initialParameters(), *ws).reward.total);
+  state.counters["rollouts/s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_ProblemEvaluateNoContact);
 

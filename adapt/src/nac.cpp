@@ -84,7 +84,7 @@ Summary NacMethod::solveFrom(const Problem& problem, const Eigen::VectorXd& init
   std::vector<EnacCritic> critics(groups, EnacCritic(gdim, options_.ridge));
   std::vector<GradientConvergence> tests(
       groups, GradientConvergence(options_.window, options_.angle_epsilon));
-  Eigen::VectorXd psi(gdim), w(gdim);
+  Eigen::VectorXd psi(gdim), w(gdim), step(gdim);
   // The step cap is relative to the size of the model's velocity means.
   double mean_scale = 0.0;
   for (int k = 0; k < K; ++k) mean_scale += initial.segment(k * n, n).norm() / K;

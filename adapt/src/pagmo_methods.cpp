@@ -150,11 +150,12 @@ Summary PagmoMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
       pagmo::population pop{prob, 0u, seedFrom(rng)};
       for (int i = 0; i < lam; ++i) pop.push_back(xb, fb);
       const unsigned seed = seedFrom(rng);
-      pagmo::algorithm algo = options_.algorithm == "cmaes"
-          ? pagmo::algorithm{pagmo::cmaes(gen, -1, -1, -1, -1, sigma0, 0.0, options_.xtol, false,
-                                          options_.force_bounds, seed)}
-          : pagmo::algorithm{pagmo::xnes(gen, -1, -1, -1, sigma0, 0.0, options_.xtol, false,
-                                         options_.force_bounds, seed)};
+      pagmo::algorithm algo =
+          options_.algorithm == "cmaes"
+              ? pagmo::algorithm{pagmo::cmaes(gen, -1, -1, -1, -1, sigma0, 0.0, options_.xtol,
+                                              false, options_.force_bounds, seed)}
+              : pagmo::algorithm{pagmo::xnes(gen, -1, -1, -1, sigma0, 0.0, options_.xtol, false,
+                                             options_.force_bounds, seed)};
       const long before = ctx.evaluations;
       pop = algo.evolve(pop);
       // pagmo stopped on its own (xtol or generations): restart from the best point found.

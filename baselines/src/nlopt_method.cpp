@@ -226,6 +226,9 @@ struct NloptRun {
   double h = 1e-3;
   ForcedStop forced = ForcedStop::kNone;
   double last_f = HUGE_VAL;
+  /// The smallest objective of the trials NLopt asked for: its minf is not reliable after a
+  /// forced stop (COBYLA stopped in its first evaluation leaves it unset, measured 4.7e257).
+  double best_f = HUGE_VAL;
   long gradients = 0;
   std::exception_ptr error;
   Eigen::VectorXd xp;
@@ -261,6 +264,7 @@ double nloptObjective(unsigned n, const double* x, double* grad, void* data) {
     const Rollout& r = run.problem->evaluate(xv, *run.ws);
     const double f = -r.reward.total;
     run.last_f = f;
+    run.best_f = std::min(run.best_f, f);
     if (run.book->recordTrial(xv, r)) {
       run.stop(ForcedStop::kSuccess);
       return f;
@@ -400,7 +404,7 @@ Summary NloptMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
   s.properties["forced_stop"] = static_cast<double>(static_cast<int>(run.forced));
   s.properties["nlopt_evaluations"] = static_cast<double>(nlopt_get_numevals(opt.get()));
   s.properties["gradient_evaluations"] = static_cast<double>(run.gradients);
-  s.properties["final_objective"] = minf;
+  s.properties["final_objective"] = run.forced != ForcedStop::kNone ? run.best_f : minf;
   book.finish(status, message);
   return s;
 }

@@ -24,8 +24,8 @@ namespace {
 // side wall: the DS from below the target's height does not come down onto the box from above.
 constexpr const char* kPlateName = "plate";
 constexpr double kPlateCenter[3] = {0.17, -0.10, -0.161};  // [m]
-constexpr double kPlateSize[3] = {0.01, 0.10, 0.06};      // thickness, width, height [m]
-constexpr double kPlateYaw = 0.96;                        // [rad], about world z
+constexpr double kPlateSize[3] = {0.01, 0.10, 0.06};       // thickness, width, height [m]
+constexpr double kPlateYaw = 0.96;                         // [rad], about world z
 
 // The box obstacle's top lies this far below the hand sphere at the target [m].
 constexpr double kBoxTopGap = 0.006;

@@ -120,10 +120,8 @@ namespace {
 
 SceneContactWorkspace& cast(ContactWorkspace& base, const CollisionWorld* world) {
   auto* ws = dynamic_cast<SceneContactWorkspace*>(&base);
-  // (Tested before building the message: checkArgument's std::string would allocate per step.)
-  if (ws == nullptr || ws->world != world)
-    throw std::invalid_argument(
-        "SceneContactModel: the workspace was not made by a model of this world");
+  checkArgument(ws != nullptr && ws->world == world,
+                "SceneContactModel: the workspace was not made by a model of this world");
   return *ws;
 }
 

@@ -227,8 +227,9 @@ Eigen::MatrixXd velocityTrainingData(const DemoSet& set, const AlignmentOptions&
     duration /= static_cast<double>(set.demos.size());
   }
   int samples = options.samples;
-  if (samples <= 0) samples = static_cast<int>(std::lround(
-                        static_cast<double>(set.totalSamples()) / set.demos.size()));
+  if (samples <= 0)
+    samples =
+        static_cast<int>(std::lround(static_cast<double>(set.totalSamples()) / set.demos.size()));
   samples = std::max(samples, 2);
   const int d = set.dim();
   Eigen::MatrixXd data(1 + d, samples * static_cast<int>(set.demos.size()));

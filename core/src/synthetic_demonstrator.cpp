@@ -19,7 +19,8 @@ bool DemonstratorOptions::isValid(std::string* error) const {
   if (!(sample_rate >= 2.0 / duration)) return fail("DemonstratorOptions.sample_rate too low");
   if (!(target_spread.minCoeff() >= 0.0 && start_spread.minCoeff() >= 0.0))
     return fail("DemonstratorOptions spreads must be >= 0 m");
-  if (!(lift >= 0.0 && approach > 0.0)) return fail("DemonstratorOptions.lift/approach must be >= 0 m");
+  if (!(lift >= 0.0 && approach > 0.0))
+    return fail("DemonstratorOptions.lift/approach must be >= 0 m");
   if (!(deviation >= 0.0 && sensor_noise >= 0.0))
     return fail("DemonstratorOptions noise amplitudes must be >= 0");
   return true;
@@ -37,8 +38,8 @@ Eigen::Matrix3Xd demonstrationHandPath(const Eigen::Vector3d& start, const Eigen
                                        const DemonstratorOptions& options, int samples) {
   checkArgument(samples >= 2, "demonstrationHandPath: samples must be >= 2");
   const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  const Eigen::Vector3d ctrl[4] = {start, start + options.lift * up,
-                                   target + options.approach * up, target};
+  const Eigen::Vector3d ctrl[4] = {start, start + options.lift * up, target + options.approach * up,
+                                   target};
   // Arc-length table of the curve, so that the minimum-jerk timing is along the path.
   constexpr int kTable = 2000;
   Eigen::VectorXd arc(kTable + 1);
@@ -80,7 +81,8 @@ DemoSet synthesizeDemonstrations(const ArmModel& arm, const ReachingTask& task,
       const double dist = (start - arm.base().translation()).norm();
       if (dist < 0.97 * arm.reach() || attempt >= 100) break;
     }
-    for (int i = 0; i < 3; ++i) target[i] = task.target[i] + rng.uniform(-1, 1) * options.target_spread[i];
+    for (int i = 0; i < 3; ++i)
+      target[i] = task.target[i] + rng.uniform(-1, 1) * options.target_spread[i];
     const double duration = options.duration + rng.uniform(-1, 1) * options.duration_spread;
     const int m = static_cast<int>(std::lround(duration * options.sample_rate)) + 1;
     const Eigen::Matrix3Xd path = demonstrationHandPath(start, target, options, m);
@@ -106,7 +108,8 @@ DemoSet synthesizeDemonstrations(const ArmModel& arm, const ReachingTask& task,
     }
     // Smooth deviation: two random sine modes per joint under a sin envelope (zero at both ends).
     for (int i = 0; i < n; ++i) {
-      const double a1 = rng.normal() * options.deviation, a2 = rng.normal() * 0.5 * options.deviation;
+      const double a1 = rng.normal() * options.deviation,
+                   a2 = rng.normal() * 0.5 * options.deviation;
       const double ph = rng.uniform(0, 2 * M_PI);
       for (int j = 0; j < m; ++j) {
         const double s = static_cast<double>(j) / (m - 1);

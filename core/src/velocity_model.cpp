@@ -104,8 +104,8 @@ VelocityModel velocityModelFromJson(const std::string& text, const std::string& 
         throw InputError(w + ".covariance[" + std::to_string(r) + "] must have " +
                          std::to_string(d) + " numbers");
       for (int q = 0; q < d; ++q)
-        c.covariance(r, q) = number(cov[r][q], w + ".covariance[" + std::to_string(r) + "][" +
-                                                   std::to_string(q) + "]");
+        c.covariance(r, q) = number(
+            cov[r][q], w + ".covariance[" + std::to_string(r) + "][" + std::to_string(q) + "]");
     }
     cs.push_back(std::move(c));
   }

@@ -37,7 +37,8 @@ void registerExperimentCommands(CLI::App& app) {
         "Run an experiment protocol (default: the paper's, 23 starts x 12 runs x every method, "
         "cap 10,000 trials) in parallel, appending each finished cell to DIR/results.jsonl, then "
         "write the report. Ctrl-C stops cleanly; --resume continues.");
-    sub->add_option("--config", a->config, "Experiment spec YAML (default: the built-in paper spec)");
+    sub->add_option("--config", a->config,
+                    "Experiment spec YAML (default: the built-in paper spec)");
     sub->add_flag("--quick", a->quick, "The spec's quick variant (fewer starts, runs and trials)");
     sub->add_option("--out", a->out, "Output directory")->required();
     sub->add_option("--jobs,-j", a->jobs, "Worker threads (default: the number of cores)")
@@ -46,7 +47,8 @@ void registerExperimentCommands(CLI::App& app) {
     sub->add_flag("--mpi", a->mpi, "Run under mpirun: rank 0 hands out cells and writes");
     sub->add_flag("--no-report", a->no_report, "Do not write the report at the end");
     addCommand(app, sub, [a]() {
-      ExperimentSpec spec = a->config.empty() ? defaultExperimentSpec() : loadExperimentSpec(a->config);
+      ExperimentSpec spec =
+          a->config.empty() ? defaultExperimentSpec() : loadExperimentSpec(a->config);
       if (a->quick) spec.makeQuick();
       RunnerOptions o;
       o.out_dir = a->out;
@@ -88,21 +90,22 @@ void registerExperimentCommands(CLI::App& app) {
       if (!a->no_report) {
         const ReportOutcome rep = writeReport(a->out);
         std::cout << rep.method_table << std::flush;
-        std::cerr << "report: " << rep.report_path << (rep.figures ? "" : " (figures skipped: no gnuplot)")
-                  << "\n";
+        std::cerr << "report: " << rep.report_path
+                  << (rep.figures ? "" : " (figures skipped: no gnuplot)") << "\n";
       }
     });
   }
   {
     auto dir = std::make_shared<std::string>();
     auto* sub = app.add_subcommand(
-        "report", "Write summary.csv, summary.json, report.md and the figures for a results directory.");
+        "report",
+        "Write summary.csv, summary.json, report.md and the figures for a results directory.");
     sub->add_option("dir", *dir, "Results directory (with results.jsonl)")->required();
     addCommand(app, sub, [dir]() {
       const ReportOutcome rep = writeReport(*dir);
       std::cout << rep.method_table << std::flush;
-      std::cerr << "report: " << rep.report_path << (rep.figures ? "" : " (figures skipped: no gnuplot)")
-                << "\n";
+      std::cerr << "report: " << rep.report_path
+                << (rep.figures ? "" : " (figures skipped: no gnuplot)") << "\n";
     });
   }
 }

@@ -48,7 +48,8 @@ void registerPipelineCommands(CLI::App& app) {
         "Synthesise demonstrations of the box task (a seeded stand-in for the paper's "
         "kinesthetic recordings): CSV in long format demo,t,<joint names> (s, rad).");
     sub->add_option("--scene", a->scene, "Scene YAML (default: the built-in paper scene)");
-    sub->add_option("--count", a->count, "Number of demonstrations")->capture_default_str()
+    sub->add_option("--count", a->count, "Number of demonstrations")
+        ->capture_default_str()
         ->check(CLI::Range(1, 100000));
     sub->add_option("--seed", a->seed, "Seed of the demonstrator")->capture_default_str();
     sub->add_option("--out", a->out, "Output CSV")->required();
@@ -58,28 +59,37 @@ void registerPipelineCommands(CLI::App& app) {
       o.count = a->count;
       const DemoSet set = synthesizeDemonstrations(scene->arm, scene->task, o, a->seed);
       writeDemoCsv(set, a->out);
-      printJson({{"demos", set.demos.size()}, {"samples", set.totalSamples()},
-                 {"dim", set.dim()}, {"seed", a->seed}, {"out", a->out}});
+      printJson({{"demos", set.demos.size()},
+                 {"samples", set.totalSamples()},
+                 {"dim", set.dim()},
+                 {"seed", a->seed},
+                 {"out", a->out}});
     });
   }
   // ---- learn ------------------------------------------------------------------------------
   {
     auto a = std::make_shared<LearnArgs>();
     auto* sub = app.add_subcommand(
-        "learn", "Fit a GMM over [t; velocities] of demonstrations by EM and write the model JSON.");
+        "learn",
+        "Fit a GMM over [t; velocities] of demonstrations by EM and write the model JSON.");
     sub->add_option("--demos", a->demos, "Demonstrations CSV (demo,t,<names>)")->required();
     sub->add_option("--components,-K", a->components, "Number of Gaussians K")
-        ->capture_default_str()->check(CLI::Range(1, 1000));
+        ->capture_default_str()
+        ->check(CLI::Range(1, 1000));
     sub->add_option("--init", a->init, "EM initialisation: slices (equal time slices) or kmeans")
-        ->capture_default_str()->check(CLI::IsMember({"slices", "kmeans"}));
+        ->capture_default_str()
+        ->check(CLI::IsMember({"slices", "kmeans"}));
     sub->add_option("--regularization", a->regularization,
                     "Fraction of each dimension's data variance added to covariance diagonals")
-        ->capture_default_str()->check(CLI::NonNegativeNumber);
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--duration", a->duration,
                     "Common duration T the demos are aligned to [s] (0: their mean)")
-        ->capture_default_str()->check(CLI::NonNegativeNumber);
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--samples", a->samples, "Samples per aligned demo (0: their mean count)")
-        ->capture_default_str()->check(CLI::NonNegativeNumber);
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     sub->add_option("--out", a->out, "Output model JSON")->required();
     addCommand(app, sub, [a]() {
       const DemoSet set = readDemoCsv(a->demos);
@@ -97,10 +107,14 @@ void registerPipelineCommands(CLI::App& app) {
         throw InputError(a->demos + ": " + e.what());
       }
       saveVelocityModel(model, a->out);
-      printJson({{"components", model.gmm.size()}, {"output_dim", model.outputDim()},
-                 {"duration", model.duration}, {"samples", data.cols()},
-                 {"iterations", rep.iterations}, {"converged", rep.converged},
-                 {"log_likelihood", model.gmm.logLikelihood(data)}, {"bic", model.gmm.bic(data)},
+      printJson({{"components", model.gmm.size()},
+                 {"output_dim", model.outputDim()},
+                 {"duration", model.duration},
+                 {"samples", data.cols()},
+                 {"iterations", rep.iterations},
+                 {"converged", rep.converged},
+                 {"log_likelihood", model.gmm.logLikelihood(data)},
+                 {"bic", model.gmm.bic(data)},
                  {"out", a->out}});
     });
   }
@@ -133,8 +147,10 @@ void registerPipelineCommands(CLI::App& app) {
       }
       const GmrTable tab = gmr.table(times, po.variance);
       writeProfileCsv(tab, a->out);
-      printJson({{"times", times.size()}, {"output_dim", model.outputDim()},
-                 {"variance", a->variance}, {"out", a->out}});
+      printJson({{"times", times.size()},
+                 {"output_dim", model.outputDim()},
+                 {"variance", a->variance},
+                 {"out", a->out}});
     });
   }
 }

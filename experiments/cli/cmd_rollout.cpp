@@ -68,7 +68,8 @@ void registerRolloutCommands(CLI::App& app) {
       const DistanceResult d = world.distance(q, ws);
       nlohmann::json j;
       j["collision"] = world.collides(q, ws);
-      j["distance"] = std::isfinite(d.distance) ? nlohmann::json(d.distance) : nlohmann::json(nullptr);
+      j["distance"] =
+          std::isfinite(d.distance) ? nlohmann::json(d.distance) : nlohmann::json(nullptr);
       if (d.link >= 0 && d.obstacle >= 0)
         j["nearest"] = {{"link", std::string(d.link_name)},
                         {"obstacle", std::string(d.obstacle_name)}};
@@ -104,7 +105,8 @@ void registerRolloutCommands(CLI::App& app) {
       out << sceneToJson(*scene) << '\n';
       if (!out) throw InputError(a->out + ": write failed");
       printJson({{"obstacles", scene->allObstacles().size()},
-                 {"starts", scene->task.startCount()}, {"out", a->out}});
+                 {"starts", scene->task.startCount()},
+                 {"out", a->out}});
     });
   }
 }

@@ -100,7 +100,8 @@ Eigen::VectorXd vector(const Ctx& c, const YAML::Node& n, const std::string& fie
     throw InputError(c.where(n, field) + " must be a list of " +
                      (size > 0 ? std::to_string(size) + " " : "") + "numbers");
   Eigen::VectorXd v(n.size());
-  for (size_t i = 0; i < n.size(); ++i) v[i] = number(c, n[i], field + "[" + std::to_string(i) + "]");
+  for (size_t i = 0; i < n.size(); ++i)
+    v[i] = number(c, n[i], field + "[" + std::to_string(i) + "]");
   return v;
 }
 
@@ -111,7 +112,8 @@ StartSelection parseStarts(const Ctx& c, const YAML::Node& n, const std::string&
     return sel;
   }
   checkKeys(c, n, field, {"indices", "line", "points", "postures"});
-  if (n.size() != 1) throw InputError(c.where(n, field) + " takes exactly one of indices, line, points, postures");
+  if (n.size() != 1)
+    throw InputError(c.where(n, field) + " takes exactly one of indices, line, points, postures");
   if (n["indices"]) {
     const YAML::Node& l = n["indices"];
     if (!l.IsSequence() || l.size() == 0)
@@ -142,7 +144,8 @@ StartSelection parseStarts(const Ctx& c, const YAML::Node& n, const std::string&
     if (!l.IsSequence() || l.size() == 0)
       throw InputError(c.where(l, field + ".postures") + " must be a non-empty list");
     for (size_t i = 0; i < l.size(); ++i)
-      task.start_postures.push_back(vector(c, l[i], field + ".postures[" + std::to_string(i) + "]", 0));
+      task.start_postures.push_back(
+          vector(c, l[i], field + ".postures[" + std::to_string(i) + "]", 0));
   }
   sel.override_starts = task;
   return sel;
@@ -154,7 +157,8 @@ void parseBudget(const Ctx& c, const YAML::Node& n, const std::string& field, Bu
   if (n["rollouts"]) b.max_rollouts = integer(c, n["rollouts"], field + ".rollouts", 0, 1000000000);
   if (n["wall_time_s"]) {
     b.max_wall_time_s = number(c, n["wall_time_s"], field + ".wall_time_s");
-    if (b.max_wall_time_s < 0) throw InputError(c.where(n["wall_time_s"], field + ".wall_time_s") + " must be >= 0");
+    if (b.max_wall_time_s < 0)
+      throw InputError(c.where(n["wall_time_s"], field + ".wall_time_s") + " must be >= 0");
   }
 }
 
@@ -175,29 +179,44 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
   try {
     root = YAML::Load(yaml);
   } catch (const YAML::ParserException& e) {
-    throw InputError(source + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+    throw InputError(source + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
   }
   ExperimentSpec s;
   s.source = source;
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  checkKeys(c, root, "", {"name", "scene", "demos", "model", "problem", "starts", "runs", "budget",
-                          "seed", "methods", "quick"});
+  checkKeys(c, root, "",
+            {"name", "scene", "demos", "model", "problem", "starts", "runs", "budget", "seed",
+             "methods", "quick"});
   if (root["name"]) s.name = scalar<std::string>(c, root["name"], "name");
-  if (root["scene"]) s.setup.scene_path = resolvePath(base_dir, scalar<std::string>(c, root["scene"], "scene"));
+  if (root["scene"])
+    s.setup.scene_path = resolvePath(base_dir, scalar<std::string>(c, root["scene"], "scene"));
   if (root["demos"]) {
     const YAML::Node& d = root["demos"];
     checkKeys(c, d, "demos", {"count", "seed", "csv"});
-    if (d["csv"]) s.setup.demos_csv = resolvePath(base_dir, scalar<std::string>(c, d["csv"], "demos.csv"));
-    if (d["count"]) s.setup.default_model.demos.count = static_cast<int>(integer(c, d["count"], "demos.count", 1, 100000));
-    if (d["seed"]) s.setup.default_model.demo_seed = static_cast<std::uint64_t>(integer(c, d["seed"], "demos.seed", 0, (1L << 62)));
+    if (d["csv"])
+      s.setup.demos_csv = resolvePath(base_dir, scalar<std::string>(c, d["csv"], "demos.csv"));
+    if (d["count"])
+      s.setup.default_model.demos.count =
+          static_cast<int>(integer(c, d["count"], "demos.count", 1, 100000));
+    if (d["seed"])
+      s.setup.default_model.demo_seed =
+          static_cast<std::uint64_t>(integer(c, d["seed"], "demos.seed", 0, (1L << 62)));
   }
   if (root["model"]) {
     const YAML::Node& m = root["model"];
     checkKeys(c, m, "model", {"file", "components", "samples", "init", "regularization"});
-    if (m["file"]) s.setup.model_path = resolvePath(base_dir, scalar<std::string>(c, m["file"], "model.file"));
-    if (m["components"]) s.setup.default_model.fit.components = static_cast<int>(integer(c, m["components"], "model.components", 1, 1000));
-    if (m["samples"]) s.setup.default_model.align.samples = static_cast<int>(integer(c, m["samples"], "model.samples", 0, 1000000));
-    if (m["regularization"]) s.setup.default_model.fit.regularization = number(c, m["regularization"], "model.regularization");
+    if (m["file"])
+      s.setup.model_path = resolvePath(base_dir, scalar<std::string>(c, m["file"], "model.file"));
+    if (m["components"])
+      s.setup.default_model.fit.components =
+          static_cast<int>(integer(c, m["components"], "model.components", 1, 1000));
+    if (m["samples"])
+      s.setup.default_model.align.samples =
+          static_cast<int>(integer(c, m["samples"], "model.samples", 0, 1000000));
+    if (m["regularization"])
+      s.setup.default_model.fit.regularization =
+          number(c, m["regularization"], "model.regularization");
     if (m["init"]) {
       const std::string init = scalar<std::string>(c, m["init"], "model.init");
       if (init != "slices" && init != "kmeans")
@@ -228,7 +247,8 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
   if (root["starts"]) s.starts = parseStarts(c, root["starts"], "starts");
   if (root["runs"]) s.runs = static_cast<int>(integer(c, root["runs"], "runs", 1, 100000));
   if (root["budget"]) parseBudget(c, root["budget"], "budget", s.budget);
-  if (root["seed"]) s.seed = static_cast<std::uint64_t>(integer(c, root["seed"], "seed", 0, (1L << 62)));
+  if (root["seed"])
+    s.seed = static_cast<std::uint64_t>(integer(c, root["seed"], "seed", 0, (1L << 62)));
   if (root["methods"]) {
     const YAML::Node& ms = root["methods"];
     if (!ms.IsSequence() || ms.size() == 0)
@@ -245,7 +265,9 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
         if (ms[i]["options"]) {
           const YAML::Node& o = ms[i]["options"];
           if (!o.IsMap()) throw InputError(c.where(o, f + ".options") + " must be a mapping");
-          for (const auto& kv : o) m.options[kv.first.as<std::string>()] = scalar<std::string>(c, kv.second, f + ".options." + kv.first.as<std::string>());
+          for (const auto& kv : o)
+            m.options[kv.first.as<std::string>()] =
+                scalar<std::string>(c, kv.second, f + ".options." + kv.first.as<std::string>());
         }
       }
       try {
@@ -279,7 +301,9 @@ ExperimentSpec loadExperimentSpec(const std::string& path) {
   return parseExperimentSpec(ss.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
-ExperimentSpec defaultExperimentSpec() { return parseExperimentSpec(kDefaultYaml, "built-in paper spec"); }
+ExperimentSpec defaultExperimentSpec() {
+  return parseExperimentSpec(kDefaultYaml, "built-in paper spec");
+}
 
 void ExperimentSpec::makeQuick() {
   if (quick_starts) starts = *quick_starts;
@@ -293,7 +317,8 @@ std::string ExperimentSpec::toJson() const {
   j["name"] = name;
   j["scene"] = setup.scene_path.empty() ? "default" : setup.scene_path;
   j["model"] = setup.model_path.empty() ? "default" : setup.model_path;
-  j["demos"] = {{"count", setup.default_model.demos.count}, {"seed", setup.default_model.demo_seed},
+  j["demos"] = {{"count", setup.default_model.demos.count},
+                {"seed", setup.default_model.demo_seed},
                 {"csv", setup.demos_csv}};
   j["fit"] = {{"components", setup.default_model.fit.components},
               {"samples", setup.default_model.align.samples},
@@ -303,7 +328,8 @@ std::string ExperimentSpec::toJson() const {
   j["starts"] = starts.indices.empty() ? nlohmann::json("all") : nlohmann::json(starts.indices);
   j["custom_starts"] = starts.override_starts.has_value();
   j["runs"] = runs;
-  j["budget"] = {{"trials", budget.max_trials}, {"rollouts", budget.max_rollouts},
+  j["budget"] = {{"trials", budget.max_trials},
+                 {"rollouts", budget.max_rollouts},
                  {"wall_time_s", budget.max_wall_time_s}};
   j["seed"] = seed;
   nlohmann::json ms = nlohmann::json::array();

@@ -80,8 +80,9 @@ std::string describeProblem(const ProblemSetup& setup, const ResolvedProblem& rp
   d["parameters"] = {{"count", p.parameterCount()},
                      {"components", p.components()},
                      {"dim", p.dim()},
-                     {"layout", "row-major K x n: index k * n + j is mu_k (velocity mean of "
-                                "Gaussian k) for joint j [rad/s]"},
+                     {"layout",
+                      "row-major K x n: index k * n + j is mu_k (velocity mean of "
+                      "Gaussian k) for joint j [rad/s]"},
                      {"names", p.parameterNames()},
                      {"initial", vec(p.initialParameters())},
                      {"lower", vec(lo)},
@@ -104,7 +105,8 @@ ProblemSetup setupFromDescription(const std::string& path) {
     throw InputError(path + ": malformed JSON: " + e.what());
   }
   auto need = [&](const char* key) -> const json& {
-    if (!d.is_object() || !d.contains(key)) throw InputError(path + ": missing field '" + key + "'");
+    if (!d.is_object() || !d.contains(key))
+      throw InputError(path + ": missing field '" + key + "'");
     return d[key];
   };
   if (need("format") != kFormat)
@@ -112,7 +114,8 @@ ProblemSetup setupFromDescription(const std::string& path) {
   ProblemSetup s;
   try {
     s.use_arm = need("use_arm").get<bool>();
-    if (s.use_arm && need("scene_yaml").is_string()) s.scene_yaml = d["scene_yaml"].get<std::string>();
+    if (s.use_arm && need("scene_yaml").is_string())
+      s.scene_yaml = d["scene_yaml"].get<std::string>();
     s.model_json = need("model").dump();
     auto v = [&](const char* key) {
       const auto x = need(key).get<std::vector<double>>();
@@ -129,8 +132,8 @@ ProblemSetup setupFromDescription(const std::string& path) {
   const ResolvedProblem rp = resolveProblem(s);
   const std::string h = problemHash(s, rp);
   if (d.contains("hash") && d["hash"] != h)
-    throw InputError(path + ": field 'hash' (" + d["hash"].dump() + ") does not match the content (" +
-                     h + "): the file was edited");
+    throw InputError(path + ": field 'hash' (" + d["hash"].dump() +
+                     ") does not match the content (" + h + "): the file was edited");
   return s;
 }
 

@@ -51,8 +51,9 @@ TEST(StepwisePolicy, ScoreMatchesFiniteDifferencesOfTheLogDensity) {
       Eigen::VectorXd plus = base, minus = base;
       plus[k * p.dim() + j] += h;
       minus[k * p.dim() + j] -= h;
-      const double fd = (logDensityOfDraw(p, pol, base, eps, plus) -
-                         logDensityOfDraw(p, pol, base, eps, minus)) / (2 * h);
+      const double fd =
+          (logDensityOfDraw(p, pol, base, eps, plus) - logDensityOfDraw(p, pol, base, eps, minus)) /
+          (2 * h);
       const double rel = std::abs(fd - score(k, j)) / std::max(1.0, std::abs(score(k, j)));
       max_rel = std::max(max_rel, rel);
     }

@@ -31,8 +31,9 @@ fs::path tempDir(const std::string& name) {
 // Runs `imitate <args>` with stdin from `input` (a file path, or empty).
 Result run(const std::string& args, const std::string& input = "") {
   static int counter = 0;
-  const fs::path dir = tempDir(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                               "_run" + std::to_string(counter++));
+  const fs::path dir =
+      tempDir(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+              "_run" + std::to_string(counter++));
   const std::string out = (dir / "out").string(), err = (dir / "err").string();
   std::string cmd = kBin + " " + args + " >" + out + " 2>" + err;
   if (!input.empty()) cmd += " <" + input;
@@ -50,9 +51,7 @@ Result run(const std::string& args, const std::string& input = "") {
   return r;
 }
 
-void write(const fs::path& p, const std::string& text) {
-  std::ofstream(p) << text;
-}
+void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
 
 TEST(Cli, PipelineDemosLearnGmrReproduce) {
   const fs::path d = tempDir("pipeline");
@@ -63,7 +62,8 @@ TEST(Cli, PipelineDemosLearnGmrReproduce) {
   r = run("learn --demos " + demos + " --components 4 --out " + model);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["components"], 4);
-  r = run("gmr --model " + model + " --times 0:3:31 --variance exact --out " + (d / "p.csv").string());
+  r = run("gmr --model " + model + " --times 0:3:31 --variance exact --out " +
+          (d / "p.csv").string());
   ASSERT_EQ(r.code, 0) << r.err;
   std::ifstream prof(d / "p.csv");
   std::string header;
@@ -72,7 +72,8 @@ TEST(Cli, PipelineDemosLearnGmrReproduce) {
   r = run("reproduce --model " + model + " --start-index 23 --out " + (d / "traj.csv").string());
   ASSERT_EQ(r.code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"final_distance", "success", "steps", "collided", "min_clearance", "reward"})
+  for (const char* key :
+       {"final_distance", "success", "steps", "collided", "min_clearance", "reward"})
     EXPECT_TRUE(j.contains(key)) << key;
   std::ifstream traj(d / "traj.csv");
   std::getline(traj, header);
@@ -127,7 +128,8 @@ TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit) {
       {"reproduce --start=0.1,0.2", "expected 4 joint values"},
       {"reproduce --start=0.1,0.2,nan,0", "not finite"},
       {"reproduce --start=3,0,0,0", "outside the joint limits"},
-      {"adapt --method nope --start-index 3 --seed 1", "unknown method 'nope'; valid: ds-only, nac"},
+      {"adapt --method nope --start-index 3 --seed 1",
+       "unknown method 'nope'; valid: ds-only, nac"},
       {"adapt --method nac --set alpha=1 --start-index 3 --seed 1", "valid: alpha_learn"},
       {"adapt --method nac --set alpha_learn --start-index 3 --seed 1", "key=value"},
   };
@@ -167,8 +169,8 @@ TEST(Cli, AdaptPrintsTheSummaryAndWritesLogAndTrajectory) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* c : {"demos", "learn", "gmr", "reproduce", "check", "scene", "adapt", "problem",
-                        "evaluate"}) {
+  for (const char* c :
+       {"demos", "learn", "gmr", "reproduce", "check", "scene", "adapt", "problem", "evaluate"}) {
     const Result r = run(std::string(c) + " --help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

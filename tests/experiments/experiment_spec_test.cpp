@@ -38,7 +38,8 @@ TEST(ExperimentSpec, DefaultIsThePapersProtocol) {
 }
 
 TEST(ExperimentSpec, ShippedFileEqualsTheBuiltInDefault) {
-  const ExperimentSpec file = loadExperimentSpec(IMITATE_SOURCE_DIR "/experiments/specs/paper.yaml");
+  const ExperimentSpec file =
+      loadExperimentSpec(IMITATE_SOURCE_DIR "/experiments/specs/paper.yaml");
   EXPECT_EQ(file.toJson(), defaultExperimentSpec().toJson());
 }
 
@@ -75,13 +76,16 @@ TEST(ExperimentSpec, ErrorsNameTheLineAndTheField) {
       {"runs: 3\nbogus: 1\nmethods: [nac]\n", "spec.yaml:2: field 'bogus' is unknown"},
       {"methods: [nac]\nruns: many\n", "spec.yaml:2: field 'runs'"},
       {"methods: [nac]\nbudget: {trials: -5}\n", "field 'budget.trials'"},
-      {"methods: [nac]\nstarts: {indices: []}\n", "spec.yaml:2: field 'starts.indices' must be a non-empty list"},
+      {"methods: [nac]\nstarts: {indices: []}\n",
+       "spec.yaml:2: field 'starts.indices' must be a non-empty list"},
       {"methods:\n  - nac\n  - nope\n", "spec.yaml:3: field 'methods[1]': unknown method 'nope'"},
-      {"methods:\n  - {name: nac, options: {alpha: 1}}\n", "spec.yaml:2: field 'methods[0]': unknown option 'alpha'"},
+      {"methods:\n  - {name: nac, options: {alpha: 1}}\n",
+       "spec.yaml:2: field 'methods[0]': unknown option 'alpha'"},
       {"methods: [nac]\nproblem: {contact: sticky}\n", "field 'problem.contact'"},
       {"methods: [nac\n", "spec.yaml:2: YAML syntax error"},
       {"runs: 2\n", "field 'methods' is missing"},
-      {"methods: [nac]\nstarts: {line: {from: [0, 0], to: [0, 0, 1], count: 3}}\n", "field 'starts.line.from'"},
+      {"methods: [nac]\nstarts: {line: {from: [0, 0], to: [0, 0, 1], count: 3}}\n",
+       "field 'starts.line.from'"},
   };
   for (const auto& c : cases) {
     const std::string e = errorOf(c.yaml);
@@ -98,7 +102,8 @@ TEST(ExperimentSpec, DemosFromACsvFileTrainTheModel) {
   o.count = 8;
   writeDemoCsv(synthesizeDemonstrations(arm, ReachingTask::paperDefault(), o, 5),
                (dir / "demos.csv").string());
-  std::ofstream(dir / "spec.yaml") << "demos: {csv: demos.csv}\nmodel: {components: 4}\nmethods: [ds-only]\n";
+  std::ofstream(dir / "spec.yaml")
+      << "demos: {csv: demos.csv}\nmodel: {components: 4}\nmethods: [ds-only]\n";
   const ExperimentSpec s = loadExperimentSpec((dir / "spec.yaml").string());
   EXPECT_EQ(s.setup.demos_csv, (dir / "demos.csv").string());  // relative to the spec file
   const ProblemFactory f(s.setup);

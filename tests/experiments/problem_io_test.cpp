@@ -44,10 +44,14 @@ struct Fixture {
   fs::path dir;
   nlohmann::json problem;
   explicit Fixture(const std::string& name) : dir(tempDir(name)) {
-    EXPECT_EQ(sh(kBin + " problem --start-index 5 --out " + (dir / "p.json").string() + " >/dev/null"), 0);
+    EXPECT_EQ(
+        sh(kBin + " problem --start-index 5 --out " + (dir / "p.json").string() + " >/dev/null"),
+        0);
     problem = nlohmann::json::parse(slurp(dir / "p.json"));
   }
-  std::vector<double> initial() const { return problem["parameters"]["initial"].get<std::vector<double>>(); }
+  std::vector<double> initial() const {
+    return problem["parameters"]["initial"].get<std::vector<double>>();
+  }
 };
 
 TEST(ProblemIo, DescribesLayoutBoundsCovarianceAndHash) {
@@ -61,8 +65,12 @@ TEST(ProblemIo, DescribesLayoutBoundsCovarianceAndHash) {
   EXPECT_EQ(p["exploration_covariance"].size(), 6u);
   EXPECT_EQ(f.problem["hash"].get<std::string>().size(), 16u);
   // The same flags give the same hash; another start another one.
-  ASSERT_EQ(sh(kBin + " problem --start-index 5 --out " + (f.dir / "q.json").string() + " >/dev/null"), 0);
-  ASSERT_EQ(sh(kBin + " problem --start-index 6 --out " + (f.dir / "r.json").string() + " >/dev/null"), 0);
+  ASSERT_EQ(
+      sh(kBin + " problem --start-index 5 --out " + (f.dir / "q.json").string() + " >/dev/null"),
+      0);
+  ASSERT_EQ(
+      sh(kBin + " problem --start-index 6 --out " + (f.dir / "r.json").string() + " >/dev/null"),
+      0);
   EXPECT_EQ(nlohmann::json::parse(slurp(f.dir / "q.json"))["hash"], f.problem["hash"]);
   EXPECT_NE(nlohmann::json::parse(slurp(f.dir / "r.json"))["hash"], f.problem["hash"]);
   // An edited file is refused.
@@ -70,7 +78,8 @@ TEST(ProblemIo, DescribesLayoutBoundsCovarianceAndHash) {
   edited["start"][0] = 0.01;
   std::ofstream(f.dir / "edited.json") << edited.dump();
   EXPECT_NE(sh("echo '[]' | " + kBin + " evaluate --problem " + (f.dir / "edited.json").string() +
-               " >/dev/null 2>" + (f.dir / "err").string()), 0);
+               " >/dev/null 2>" + (f.dir / "err").string()),
+            0);
   EXPECT_NE(slurp(f.dir / "err").find("hash"), std::string::npos);
 }
 
@@ -78,7 +87,8 @@ TEST(ProblemIo, EvaluateOfTheInitialMeansEqualsReproduce) {
   Fixture f("equal");
   std::ofstream(f.dir / "in.jsonl") << nlohmann::json(f.initial()).dump() << "\n";
   ASSERT_EQ(sh(kBin + " evaluate --problem " + (f.dir / "p.json").string() + " <" +
-               (f.dir / "in.jsonl").string() + " >" + (f.dir / "out.jsonl").string()), 0);
+               (f.dir / "in.jsonl").string() + " >" + (f.dir / "out.jsonl").string()),
+            0);
   ASSERT_EQ(sh(kBin + " reproduce --start-index 5 >" + (f.dir / "rep.json").string()), 0);
   const auto e = lines(f.dir / "out.jsonl").at(0);
   const auto r = nlohmann::json::parse(slurp(f.dir / "rep.json"));
@@ -103,7 +113,8 @@ TEST(ProblemIo, OrderEqualityUnderJobsAndErrorsDoNotStopTheStream) {
   in.close();
   for (int jobs : {1, 2}) {
     ASSERT_EQ(sh(kBin + " evaluate --start-index 5 --jobs " + std::to_string(jobs) + " <" +
-                 (f.dir / "in.jsonl").string() + " >" + (f.dir / ("out" + std::to_string(jobs))).string()),
+                 (f.dir / "in.jsonl").string() + " >" +
+                 (f.dir / ("out" + std::to_string(jobs))).string()),
               0);
   }
   const auto a = lines(f.dir / "out1"), b = lines(f.dir / "out2");
@@ -129,10 +140,11 @@ TEST(ProblemIo, AskTellOverAPipeGetsEachAnswerBeforeTheNextQuestion) {
   const fs::path fifo = f.dir / "fifo";
   ASSERT_EQ(sh("mkfifo " + fifo.string()), 0);
   const std::string out = (f.dir / "out").string(), count = (f.dir / "count").string();
-  const std::string cmd = "( echo '" + nlohmann::json(f.initial()).dump() + "'; exec sleep 60 ) > " +
-                          fifo.string() + " & W=$!; " + kBin + " evaluate --start-index 5 -j 2 < " +
-                          fifo.string() + " > " + out + " & E=$!; for i in $(seq 1 300); do [ -s " +
-                          out + " ] && break; sleep 0.1; done; kill -0 $W && wc -l < " + out + " > " +
+  const std::string cmd = "( echo '" + nlohmann::json(f.initial()).dump() +
+                          "'; exec sleep 60 ) > " + fifo.string() + " & W=$!; " + kBin +
+                          " evaluate --start-index 5 -j 2 < " + fifo.string() + " > " + out +
+                          " & E=$!; for i in $(seq 1 300); do [ -s " + out +
+                          " ] && break; sleep 0.1; done; kill -0 $W && wc -l < " + out + " > " +
                           count + "; kill $W $E 2>/dev/null; wait";
   sh(cmd);
   ASSERT_TRUE(fs::exists(count)) << "the writer had closed stdin before the answer came";

@@ -1,11 +1,16 @@
 // The default protocol's --quick records do not change through a refactor. The committed fixture
-// (tests/experiments/fixtures/quick_protocol_records.jsonl) was written by `imitate experiment
-// --quick` before the core's consolidation; this test reruns the same protocol in process, on two
-// threads, and compares every record field by field, numbers bit for bit. Only what depends on
-// the host, the clock or the build is ignored: the header's host, cpu, start time, git revision,
-// versions and worker count, and each cell's wall time and planning times. Fields renamed since
-// the fixture was written are mapped to their new names (kRenamed), and the spec hash, whose
-// function changed to a stable one, is checked against that function instead.
+// (tests/experiments/fixtures/quick_protocol_records.jsonl) holds the records `imitate experiment
+// --quick` wrote; this test reruns the same protocol in process, on two threads, and compares
+// every record field by field, numbers bit for bit. Only what depends on the host, the clock or
+// the build is ignored: the header's host, cpu, start time, git revision, versions and worker
+// count, and each cell's wall time and planning times. A deliberate change of the records
+// (a renamed field, a fixed bug) regenerates the fixture in its own commit, which says why.
+//
+// History: the fixture was first written before the consolidation of issue 12 and equalled the
+// consolidated code's records except for the renamed reward_parts.final_distance (now goal_term),
+// the renamed and completed spec.problem keys, the spec hash (now FNV-1a), and NLopt's
+// final_objective after a forced stop (NLopt's minf, unreliable there, is now the best trial's
+// objective); it was then regenerated.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -14,6 +19,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "imitate/core/stable_hash.hpp"
 #include "imitate/experiments/experiment_spec.hpp"
 #include "imitate/experiments/runner.hpp"
 
@@ -26,10 +32,9 @@ namespace fs = std::filesystem;
 const std::string kFixture =
     IMITATE_SOURCE_DIR "/tests/experiments/fixtures/quick_protocol_records.jsonl";
 
-// Old path (JSON pointer) -> new path, for fields renamed after the fixture was written.
-const std::vector<std::pair<std::string, std::string>> kRenamed = {
-    {"/reward_parts/final_distance", "/reward_parts/goal_term"},
-};
+// Old path (JSON pointer) -> new path, for fields renamed after the fixture was written (none
+// since it was last regenerated).
+const std::vector<std::pair<std::string, std::string>> kRenamed = {};
 
 std::vector<json> readLines(const std::string& path) {
   std::ifstream in(path);
@@ -50,8 +55,8 @@ void erasePointer(json& j, const std::string& pointer) {
 // The record without what may differ between two honest runs of the same code.
 json comparable(json r) {
   if (r.value("type", "") == "header") {
-    for (const char* k : {"host", "cpu", "started", "git_revision", "versions", "workers",
-                          "mpi_ranks", "spec_hash"})
+    for (const char* k :
+         {"host", "cpu", "started", "git_revision", "versions", "workers", "mpi_ranks"})
       r.erase(k);
     return r;
   }
@@ -99,6 +104,8 @@ TEST(ProtocolRecords, TheQuickDefaultProtocolGivesTheFixturesRecords) {
   ASSERT_EQ(before.front().value("type", ""), "header");
   ASSERT_EQ(after.front().value("type", ""), "header");
   EXPECT_EQ(comparable(renamed(before.front())), comparable(after.front()));
+  // The spec hash is the stable FNV-1a of the spec's canonical JSON, on every toolchain.
+  EXPECT_EQ(after.front().at("spec_hash").get<std::string>(), fnv1a64Hex(spec.toJson()));
   std::map<std::string, json> old_cells, new_cells;
   for (size_t i = 1; i < before.size(); ++i)
     old_cells[before[i].at("key").get<std::string>()] = comparable(renamed(before[i]));

@@ -22,11 +22,11 @@ struct PibbOptions {
   /// Sigma_0. Tuned on the default scene (starts 3, 9, 16; seeds 1-12): 1.5 with floor 0.5 ->
   /// median 51 / 4.5 / 1 trials; 3 -> fewer trials at start 3 but a larger deviation.
   ExplorationOptions explore{1.5, false, 0.1};
-  int population = 10;          ///< rollouts per update (>= 2)
-  double eliteness = 10.0;      ///< h (> 0)
-  bool adapt_covariance = true; ///< weighted-covariance update (PI^BB-CMA); false: decay only
+  int population = 10;            ///< rollouts per update (>= 2)
+  double eliteness = 10.0;        ///< h (> 0)
+  bool adapt_covariance = true;   ///< weighted-covariance update (PI^BB-CMA); false: decay only
   double covariance_floor = 0.5;  ///< Sigma >= floor Sigma_0, in [0, 1] (0.1: start 3 ~5x slower)
-  double decay = 1.0;           ///< factor on Sigma per update, in (0, 1]
+  double decay = 1.0;             ///< factor on Sigma per update, in (0, 1]
 
   bool isValid(std::string* error) const;
   /// Sets a field by its toMap() key; throws InputError listing the valid keys for an unknown one.

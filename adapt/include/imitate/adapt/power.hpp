@@ -22,8 +22,8 @@ struct PowerOptions {
   /// Sigma. Tuned on the default scene (starts 3, 9, 16; seeds 1-12): 1.5 with importance 5 ->
   /// median 41.5 / 5 / 1 trials; 1 -> 150 at start 3; 3 -> a much larger deviation.
   ExplorationOptions explore{1.5, false, 0.1};
-  int importance = 5;   ///< rollouts kept for importance sampling (>= 1; 10: start 3 ~1.5x slower)
-  double beta = 10.0;   ///< sharpness of the return transform (>= 0; 0: plain average)
+  int importance = 5;  ///< rollouts kept for importance sampling (>= 1; 10: start 3 ~1.5x slower)
+  double beta = 10.0;  ///< sharpness of the return transform (>= 0; 0: plain average)
 
   bool isValid(std::string* error) const;
   /// Sets a field by its toMap() key; throws InputError listing the valid keys for an unknown one.

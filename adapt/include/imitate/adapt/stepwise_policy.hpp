@@ -44,12 +44,12 @@ class StepwisePolicy {
 
  private:
   int n_, K_, steps_, explored_;
-  Eigen::MatrixXd h_;                    // K x N
-  std::vector<Eigen::MatrixXd> cov_;     // C(t_k)
-  std::vector<Eigen::MatrixXd> chol_;    // lower Cholesky factor of C(t_k)
-  std::vector<Eigen::MatrixXd> inv_;     // C(t_k)^-1
-  std::vector<double> log_norm_;         // -0.5 (n log 2 pi + log |C|)
-  mutable Eigen::VectorXd z_, y_;        // scratch (the policy is used by one thread)
+  Eigen::MatrixXd h_;                  // K x N
+  std::vector<Eigen::MatrixXd> cov_;   // C(t_k)
+  std::vector<Eigen::MatrixXd> chol_;  // lower Cholesky factor of C(t_k)
+  std::vector<Eigen::MatrixXd> inv_;   // C(t_k)^-1
+  std::vector<double> log_norm_;       // -0.5 (n log 2 pi + log |C|)
+  mutable Eigen::VectorXd z_, y_;      // scratch (the policy is used by one thread)
 };
 
 }  // namespace imitate

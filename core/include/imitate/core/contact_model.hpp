@@ -33,7 +33,8 @@ class ContactModel {
   virtual std::unique_ptr<ContactWorkspace> makeWorkspace() const = 0;
   /// The motion from posture `from` to `to` (dim n, rad) is proposed. Returns the fraction in
   /// [0, 1] of it the arm may take (1: free; 0: stay at `from`) and fills `info` for the posture
-  /// the arm ends at. Must be thread-safe given distinct workspaces, and allocation-free.
+  /// the arm ends at. Must be thread-safe given distinct workspaces, and allocate nothing of
+  /// its own (a narrow-phase library's internal allocations are counted apart, see the README).
   virtual double step(ContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& from,
                       const Eigen::Ref<const Eigen::VectorXd>& to, StepContact& info) const = 0;
   /// Signed clearance of posture q [m] (negative: penetration depth).

@@ -10,9 +10,9 @@
 namespace imitate {
 
 struct DefaultModelOptions {
-  DemonstratorOptions demos;     ///< the synthetic demonstrator's settings (26 demos)
-  std::uint64_t demo_seed = 1;   ///< seed of the synthetic demonstrations
-  GmmFitOptions fit;             ///< K = 6 Gaussians, time-slice initialisation
+  DemonstratorOptions demos;    ///< the synthetic demonstrator's settings (26 demos)
+  std::uint64_t demo_seed = 1;  ///< seed of the synthetic demonstrations
+  GmmFitOptions fit;            ///< K = 6 Gaussians, time-slice initialisation
   /// Demos are aligned to their mean duration and resampled to 100 samples each (EM cost).
   AlignmentOptions align{0.0, 100};
 };

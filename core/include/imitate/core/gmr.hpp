@@ -31,7 +31,8 @@ struct GmrTable {
 
   /// The profile for velocity means `means` (K x n): out = offset + means' h (n x N).
   /// Allocation-free.
-  void profile(const Eigen::Ref<const Eigen::MatrixXd>& means, Eigen::Ref<Eigen::MatrixXd> out) const;
+  void profile(const Eigen::Ref<const Eigen::MatrixXd>& means,
+               Eigen::Ref<Eigen::MatrixXd> out) const;
   /// The n x n covariance at grid index i.
   Eigen::Map<const Eigen::MatrixXd> covariance(int i) const;
 };

@@ -11,7 +11,7 @@ namespace imitate {
 
 struct ReachingTask {
   Eigen::Vector3d box_center{0.20, -0.05, -0.15};  ///< centre of the box to reach [m, world]
-  Eigen::Vector3d box_size{0.05, 0.05, 0.05};     ///< its edge lengths [m]
+  Eigen::Vector3d box_size{0.05, 0.05, 0.05};      ///< its edge lengths [m]
   /// Hand target [m]; by default 5 mm above the centre of the box's top face.
   Eigen::Vector3d target{0.20, -0.05, -0.12};
   /// Starts as hand positions on a line from `line_from` (start 1, the lowest in the paper) to

@@ -20,10 +20,10 @@
 namespace imitate {
 
 struct DemonstratorOptions {
-  int count = 26;                         ///< number of demonstrations (the paper's 26)
-  double duration = 3.0;                  ///< mean movement duration [s]
-  double duration_spread = 0.3;           ///< durations uniform in duration +- this [s]
-  double sample_rate = 100.0;             ///< samples per second [Hz]
+  int count = 26;                ///< number of demonstrations (the paper's 26)
+  double duration = 3.0;         ///< mean movement duration [s]
+  double duration_spread = 0.3;  ///< durations uniform in duration +- this [s]
+  double sample_rate = 100.0;    ///< samples per second [Hz]
   /// Half-widths of the uniform box the targets are drawn from, around the task's target [m].
   Eigen::Vector3d target_spread{0.03, 0.03, 0.0};
   /// Half-widths of the box the starts are drawn from, around the middle of the start line [m].

@@ -33,17 +33,17 @@
 namespace imitate {
 
 struct StartSelection {
-  std::vector<int> indices;                       ///< 1-based scene starts; empty: all
-  std::optional<ReachingTask> override_starts;    ///< starts that replace the scene's
+  std::vector<int> indices;                     ///< 1-based scene starts; empty: all
+  std::optional<ReachingTask> override_starts;  ///< starts that replace the scene's
 };
 
 struct ExperimentSpec {
   std::string name = "paper";
-  std::string source = "built-in";     ///< where the spec came from
-  ProblemSetup setup;                  ///< scene, model, demos, DS/reward/contact options
+  std::string source = "built-in";  ///< where the spec came from
+  ProblemSetup setup;               ///< scene, model, demos, DS/reward/contact options
   StartSelection starts;
   int runs = 12;
-  Budget budget;                       ///< the paper's 10,000-trial cap by default
+  Budget budget;  ///< the paper's 10,000-trial cap by default
   std::uint64_t seed = 1;
   std::vector<MethodSpec> methods;
   // The --quick variant.

@@ -27,11 +27,11 @@ struct ProblemSetup {
   /// Demonstrations CSV to learn the model from (with default_model.fit and .align) instead of
   /// the synthetic demonstrator; ignored when a model file or text is given.
   std::string demos_csv;
-  int start_index = 0;      ///< 1-based index into the scene's starts (1 = lowest); 0: none
-  std::optional<Eigen::VectorXd> start; ///< explicit start posture [rad]
-  std::optional<Eigen::VectorXd> goal;  ///< explicit goal posture [rad]; default: IK of target
+  int start_index = 0;  ///< 1-based index into the scene's starts (1 = lowest); 0: none
+  std::optional<Eigen::VectorXd> start;  ///< explicit start posture [rad]
+  std::optional<Eigen::VectorXd> goal;   ///< explicit goal posture [rad]; default: IK of target
   ContactChoice contact = ContactChoice::kBlock;  ///< ignored without an arm
-  bool use_arm = true;      ///< false: the pure DS in the model's own space, no scene
+  bool use_arm = true;  ///< false: the pure DS in the model's own space, no scene
   ProblemOptions options;
 };
 
