@@ -13,6 +13,9 @@ EnacCritic::EnacCritic(int dim, double ridge) : dim_(dim), ridge_(ridge) {
   checkArgument(dim >= 1, "EnacCritic: dim must be >= 1");
   checkArgument(ridge >= 0.0, "EnacCritic: ridge must be >= 0");
   reset();
+  // A factorised LDLT has every member set; a fresh one leaves its status unset, which copying
+  // the critic (std::vector's fill constructor does) would read. solve() refactorises first.
+  ldlt_.compute(Eigen::MatrixXd::Identity(dim + 1, dim + 1));
   M_.resize(dim + 1, dim + 1);
   phi_.resize(dim + 1);
   x_.resize(dim + 1);

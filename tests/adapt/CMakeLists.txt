@@ -10,3 +10,4 @@ imitate_add_test(adapt_pagmo_methods_test SOURCES pagmo_methods_test.cpp
   LIBS imitate::adapt imitate_test_support Threads::Threads)
 imitate_add_test(adapt_method_allocation_test SOURCES method_allocation_test.cpp
   LIBS imitate::adapt imitate_test_support)
+target_link_libraries(adapt_method_allocation_test PRIVATE imitate_alloc_counter)

@@ -12,3 +12,4 @@ imitate_add_test(baselines_ompl_method_test SOURCES ompl_method_test.cpp
   LIBS imitate::baselines imitate_test_support)
 imitate_add_test(baselines_method_allocation_test SOURCES method_allocation_test.cpp
   LIBS imitate::baselines imitate_test_support)
+target_link_libraries(baselines_method_allocation_test PRIVATE imitate_alloc_counter)

@@ -13,3 +13,6 @@ imitate_add_test(collision_scene_contact_test SOURCES scene_contact_test.cpp
 target_link_libraries(collision_world_test PRIVATE Threads::Threads)
 imitate_add_test(collision_problem_allocation_test SOURCES problem_allocation_test.cpp
   LIBS imitate::collision imitate_test_support)
+target_link_libraries(collision_world_test PRIVATE imitate_alloc_counter)
+target_link_libraries(collision_scene_contact_test PRIVATE imitate_alloc_counter)
+target_link_libraries(collision_problem_allocation_test PRIVATE imitate_alloc_counter)

@@ -78,6 +78,24 @@ void* allocate(std::size_t n, const void* caller) {
 
 void* operator new(std::size_t n) { return allocate(n, __builtin_return_address(0)); }
 void* operator new[](std::size_t n) { return allocate(n, __builtin_return_address(0)); }
+// The nothrow forms too (std::stable_sort's temporary buffer uses them): every form of new and
+// delete here pairs with malloc and free, so no library's delete meets another's new.
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(n, __builtin_return_address(0));
+  } catch (...) {
+    return nullptr;
+  }
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return allocate(n, __builtin_return_address(0));
+  } catch (...) {
+    return nullptr;
+  }
+}
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
