@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libopenmpi-dev openmpi-bin gnuplot-nox libpagmo-dev
   clang-format
+  liburdfdom-dev libtinyxml2-dev
 )
 
 missing=()

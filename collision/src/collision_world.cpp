@@ -4,6 +4,7 @@
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/cylinder.h>
 #include <fcl/geometry/shape/sphere.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
@@ -47,12 +48,21 @@ bool CollisionWorldOptions::isValid(std::string* error) const {
 
 struct CollisionWorld::Impl {
   struct Link {
-    int from = 0, to = 0;
-    double radius = 0.0;
-    double inflate = 0.0;  // radius added to the FCL shape's distances (capsule links)
-    bool sphere = false;
+    int body = -1;           // -1: the base; i: joint i's frame
+    Eigen::Vector3d la, lb;  // (bounding) capsule segment in the body frame [m]
+    Eigen::Isometry3d pose;  // FCL shape pose in the body frame (general shapes)
+    double radius = 0.0;     // (bounding) capsule radius [m]
+    double inflate = 0.0;    // radius added to the FCL shape's distances (capsule links)
+    bool sphere = false;     // a sphere (about la)
+    bool general = false;    // a box or cylinder: FCL decides, the capsule only bounds it
     std::string name;
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
+  };
+  // A self-collision pair of links (first < second), with its name "first|second".
+  struct SelfPair {
+    int first = 0, second = 0;
+    bool round = false;  // both links spheres or capsules: closed-form signed distance
+    std::string name;
   };
   struct Obs {
     ShapeType type = ShapeType::kBox;
@@ -69,8 +79,9 @@ struct CollisionWorld::Impl {
   ArmGeometry geometry;
   std::vector<Obstacle> obstacles;
   CollisionWorldOptions options;
-  Eigen::MatrixXd lever;
+  Eigen::MatrixXd lever;  // clearance entries (links, then self pairs) x joints
   std::vector<Link> links;
+  std::vector<SelfPair> self;
   std::vector<Obs> obs;
   std::vector<DepthMethod> depth;  // links x obstacles, row-major
 
@@ -89,6 +100,21 @@ struct CollisionWorld::Impl {
   double cheapBound(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     const Obs& o = obs[j];
     const double r = links[i].radius;
+    if (links[i].general) {
+      // Through the bounding capsule: its distance is a lower bound of the shape's.
+      switch (o.type) {
+        case ShapeType::kSphere:
+          return detail::segmentPointDistance(a, b, o.center) - r - o.radius;
+        case ShapeType::kCapsule:
+          return detail::segmentSegmentDistance(a, b, o.c1, o.c2) - r - o.radius;
+        case ShapeType::kBox: {
+          const Eigen::Vector3d la = o.rot_t * (a - o.center), lb = o.rot_t * (b - o.center);
+          const double seg = detail::segmentBoxDistance(la, lb, o.half);
+          const double ball = detail::segmentPointDistance(a, b, o.center) - r - o.bound_radius;
+          return seg > 0.0 ? std::max(seg - r, ball) : ball;
+        }
+      }
+    }
     switch (o.type) {
       case ShapeType::kSphere:
         return detail::segmentPointDistance(a, b, o.center) - r - o.radius;
@@ -120,7 +146,9 @@ struct CollisionWorld::Impl {
   // stays outside the box (and certain overlap when it enters).
   ClosedForm closedForm(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                         double cheap) const {
+    // (A general link's cheap bound is already its bounding capsule's exact distance.)
     const Obs& o = obs[j];
+    if (links[i].general) return {cheap, false, false};
     if (o.type != ShapeType::kBox || links[i].sphere) return {cheap, true, cheap < 0.0};
     const double seg =
         detail::segmentBoxDistance(o.rot_t * (a - o.center), o.rot_t * (b - o.center), o.half);
@@ -146,14 +174,27 @@ std::shared_ptr<fcl::CollisionGeometryd> makeShape(const Obstacle& o) {
   return nullptr;
 }
 
-// Lever arm of joint j for point k of ArmData::points (see CollisionWorld::leverArms).
-double pointLever(const ArmModel& arm, int j, int k) {
-  const int n = arm.dof();
-  if (k <= j) return 0.0;  // joint origins up to j do not move with joint j
+// Lever arm of joint j for a point at `local` in body `body`'s frame (see
+// CollisionWorld::leverArms): 0 when joint j does not move the body; 1 for a prismatic joint
+// (the point moves as far as the joint); for a revolute joint, a bound on the point's distance
+// from joint j's origin: the offsets (and prismatic travels) of joints j+1..body, and |local|.
+double pointLever(const ArmModel& arm, int j, int body, const Eigen::Vector3d& local) {
+  if (body < j) return 0.0;
+  const JointSpec& joint = arm.joints()[j];
+  if (joint.type == JointType::kPrismatic) return 1.0;
   double sum = 0.0;
-  for (int m = j + 1; m <= std::min(k, n - 1); ++m) sum += arm.joints()[m].offset.norm();
-  if (k == n) sum += arm.handOffset().norm();
-  return sum;
+  for (int m = j + 1; m <= body; ++m) {
+    const JointSpec& jm = arm.joints()[m];
+    sum += jm.offset.norm();
+    if (jm.type == JointType::kPrismatic) sum += std::max(std::abs(jm.lower), std::abs(jm.upper));
+  }
+  return sum + local.norm();
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> makeLinkShape(const LinkShape& l) {
+  if (l.type == LinkShapeType::kBox)
+    return std::make_shared<fcl::Boxd>(l.size.x(), l.size.y(), l.size.z());
+  return std::make_shared<fcl::Cylinderd>(l.radius, l.length);
 }
 
 }  // namespace
@@ -174,17 +215,20 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
   const ArmModel& a = impl->arm;
   const int n = a.dof();
 
-  // Links: capsule lengths from forward kinematics (ArmGeometry::isValid proved them constant).
-  ArmData data(a);
-  a.forwardKinematics(Eigen::VectorXd::Zero(n), data);
   for (const auto& l : impl->geometry.links) {
     Impl::Link link;
     link.name = l.name;
-    link.from = l.from_point;
-    link.to = l.to_point;
-    link.radius = l.radius;
-    const double len = (data.points.col(l.to_point) - data.points.col(l.from_point)).norm();
-    // Coinciding points (e.g. two joint origins at the shoulder) make a sphere, like from == to.
+    link.body = l.body;
+    link.pose = l.pose;
+    l.boundingCapsule(link.la, link.lb, link.radius);
+    if (!l.isRound()) {
+      link.general = true;
+      link.geometry = makeLinkShape(l);
+      impl->links.push_back(std::move(link));
+      continue;
+    }
+    const double len = (link.lb - link.la).norm();
+    // A capsule of no length is a sphere.
     link.sphere = l.isSphere() || len < 1e-12;
     // A capsule link goes to FCL as its core segment (a capsule of radius 0), whose distances
     // GJK and EPA find exactly, polytope against polytope; the link's signed distance is the
@@ -198,11 +242,30 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
     impl->links.push_back(std::move(link));
   }
   const int nl = static_cast<int>(impl->links.size());
-  impl->lever.setZero(nl, n);
-  for (int i = 0; i < nl; ++i)
-    for (int j = 0; j < n; ++j)
+  for (const auto& [first, second] : impl->geometry.self_pairs) {
+    Impl::SelfPair pair;
+    pair.first = first;
+    pair.second = second;
+    pair.round = !impl->links[first].general && !impl->links[second].general;
+    pair.name = impl->links[first].name + "|" + impl->links[second].name;
+    impl->self.push_back(std::move(pair));
+  }
+  const int np = static_cast<int>(impl->self.size());
+  impl->lever.setZero(nl + np, n);
+  for (int i = 0; i < nl; ++i) {
+    const Impl::Link& l = impl->links[i];
+    // Points of a box or cylinder lie up to the bounding radius beyond its bounding segment.
+    const double extra = l.general ? l.radius : 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double lever = std::max(pointLever(a, j, l.body, l.la), pointLever(a, j, l.body, l.lb));
       impl->lever(i, j) =
-          std::max(pointLever(a, j, impl->links[i].from), pointLever(a, j, impl->links[i].to));
+          lever > 0.0 && a.joints()[j].type == JointType::kRevolute ? lever + extra : lever;
+    }
+  }
+  // Two links' distance changes by at most the sum of their displacements.
+  for (int p = 0; p < np; ++p)
+    impl->lever.row(nl + p) =
+        impl->lever.row(impl->self[p].first) + impl->lever.row(impl->self[p].second);
 
   for (const auto& o : impl->obstacles) {
     Impl::Obs d;
@@ -231,7 +294,9 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
   for (int i = 0; i < nl; ++i) {
     for (const auto& o : impl->obs) {
       DepthMethod m = DepthMethod::kEpa;
-      if (impl->links[i].sphere || o.type == ShapeType::kSphere) {
+      if (impl->links[i].general) {
+        m = o.type == ShapeType::kSphere ? DepthMethod::kContact : DepthMethod::kEpa;
+      } else if (impl->links[i].sphere || o.type == ShapeType::kSphere) {
         m = DepthMethod::kContact;
       } else if (o.type == ShapeType::kCapsule) {
         m = DepthMethod::kDirect;
@@ -250,6 +315,13 @@ const ArmGeometry& CollisionWorld::geometry() const { return impl_->geometry; }
 const std::vector<Obstacle>& CollisionWorld::obstacles() const { return impl_->obstacles; }
 const CollisionWorldOptions& CollisionWorld::options() const { return impl_->options; }
 int CollisionWorld::linkCount() const { return static_cast<int>(impl_->links.size()); }
+int CollisionWorld::selfPairCount() const { return static_cast<int>(impl_->self.size()); }
+int CollisionWorld::clearanceCount() const { return linkCount() + selfPairCount(); }
+const std::string& CollisionWorld::clearanceName(int k) const {
+  checkArgument(k >= 0 && k < clearanceCount(),
+                "CollisionWorld::clearanceName: index out of range");
+  return k < linkCount() ? impl_->links[k].name : impl_->self[k - linkCount()].name;
+}
 int CollisionWorld::obstacleCount() const { return static_cast<int>(impl_->obs.size()); }
 const Eigen::MatrixXd& CollisionWorld::leverArms() const { return impl_->lever; }
 
@@ -257,7 +329,10 @@ double CollisionWorld::displacementBound(const Eigen::Ref<const Eigen::VectorXd>
                                          const Eigen::Ref<const Eigen::VectorXd>& to) const {
   checkSize("CollisionWorld::displacementBound from", impl_->lever.cols(), from.size());
   checkSize("CollisionWorld::displacementBound to", impl_->lever.cols(), to.size());
-  return detail::displacementBound(impl_->lever, from, to);
+  double bound = 0.0;  // over the links only: a self pair's row bounds a relative motion
+  for (int i = 0; i < linkCount(); ++i)
+    bound = std::max(bound, detail::linkDisplacement(impl_->lever, i, from, to));
+  return bound;
 }
 
 // ---- per-thread workspace ----------------------------------------------------------------
@@ -291,8 +366,10 @@ struct CollisionWorkspace::Impl {
     checkSize("CollisionWorld query q", world->arm.dof(), q.size());
     world->arm.forwardKinematics(q, arm);
     for (size_t i = 0; i < a.size(); ++i) {
-      a[i] = arm.points.col(world->links[i].from);
-      b[i] = arm.points.col(world->links[i].to);
+      const CollisionWorld::Impl::Link& l = world->links[i];
+      const Eigen::Isometry3d& frame = l.body < 0 ? world->arm.base() : arm.frames[l.body];
+      a[i] = frame * l.la;
+      b[i] = frame * l.lb;
       ready[i] = 0;
     }
   }
@@ -301,7 +378,14 @@ struct CollisionWorkspace::Impl {
   void placeLink(int i) {
     if (ready[i]) return;
     ready[i] = 1;
-    if (world->links[i].sphere) {
+    const CollisionWorld::Impl::Link& l = world->links[i];
+    if (l.general) {
+      const Eigen::Isometry3d& frame = l.body < 0 ? world->arm.base() : arm.frames[l.body];
+      const Eigen::Isometry3d pose = frame * l.pose;
+      links[i]->setTransform(pose.linear(), pose.translation());
+      return;
+    }
+    if (l.sphere) {
       links[i]->setTransform(Eigen::Matrix3d::Identity(), a[i]);
       return;
     }
@@ -364,7 +448,7 @@ struct CollisionWorkspace::Impl {
     placeLink(i);
     ++narrow;
     const fcl::CollisionObjectd* obstacle = world->obs[j].object.get();
-    if (world->links[i].sphere) {
+    if (world->links[i].sphere || world->links[i].general) {
       cres.clear();
       return fcl::collide(links[i].get(), obstacle, creq, cres) > 0;
     }
@@ -372,6 +456,65 @@ struct CollisionWorkspace::Impl {
     dres.clear();
     fcl::distance(links[i].get(), obstacle, dreq, dres);
     return dres.min_distance <= world->links[i].inflate;
+  }
+
+  // Self pair p: a lower bound on its signed distance (exact for two round links), from the
+  // links' (bounding) capsules.
+  double selfBound(int p) const {
+    const CollisionWorld::Impl::SelfPair& sp = world->self[p];
+    const int i = sp.first, k = sp.second;
+    return detail::segmentSegmentDistance(a[i], b[i], a[k], b[k]) - world->links[i].radius -
+           world->links[k].radius;
+  }
+
+  // Self pair p's signed distance by FCL (round links as their core segments or spheres, the
+  // radii subtracted afterwards); -inf for an overlap when `depth` is false.
+  double selfDistance(int p, bool depth) {
+    const CollisionWorld::Impl::SelfPair& sp = world->self[p];
+    const int i = sp.first, k = sp.second;
+    placeLink(i);
+    placeLink(k);
+    ++narrow;
+    dres.clear();
+    fcl::distance(links[i].get(), links[k].get(), dreq, dres);
+    double d = dres.min_distance;
+    const double inflate = world->links[i].inflate + world->links[k].inflate;
+    if (d < 0.0) {  // the FCL shapes overlap
+      if (!depth) return -kInf;
+      ++narrow;
+      dres.clear();
+      fcl::distance(links[i].get(), links[k].get(), dreq_signed, dres);
+      d = std::min(dres.min_distance, 0.0);
+    }
+    return d - inflate;
+  }
+
+  // Self pair p's clearance entry: exact below `horizon` (closed form for round pairs when
+  // allowed, FCL otherwise), the bound above it.
+  double selfBest(int p, double horizon, bool depth, bool cull, bool closed_form) {
+    ++pairs;
+    if (!cull) return selfDistance(p, depth);
+    const double bound = selfBound(p);
+    if (bound >= horizon) return bound;
+    if (closed_form && world->self[p].round) return bound;
+    return selfDistance(p, depth);
+  }
+
+  bool selfCollides(int p, bool cull, bool closed_form, double margin) {
+    ++pairs;
+    if (cull) {
+      const double bound = selfBound(p);
+      if (bound > margin) return false;
+      if (closed_form && world->self[p].round && bound < -margin) return true;
+    }
+    const CollisionWorld::Impl::SelfPair& sp = world->self[p];
+    if (world->links[sp.first].inflate + world->links[sp.second].inflate > 0.0)
+      return selfDistance(p, false) <= 0.0;
+    placeLink(sp.first);
+    placeLink(sp.second);
+    ++narrow;
+    cres.clear();
+    return fcl::collide(links[sp.first].get(), links[sp.second].get(), creq, cres) > 0;
   }
 
   // Link i's smallest value over the obstacles: exact for pairs whose bound is below `horizon`
@@ -475,6 +618,8 @@ bool CollisionWorld::collides(const Eigen::Ref<const Eigen::VectorXd>& q, Collis
       if (w.pairCollides(i, j)) return true;
     }
   }
+  for (int p = 0; p < selfPairCount(); ++p)
+    if (w.selfCollides(p, options.cull, options.closed_form, margin)) return true;
   return false;
 }
 
@@ -509,6 +654,16 @@ void CollisionWorld::distance(const Eigen::Ref<const Eigen::VectorXd>& q, Collis
       out.obstacle_name = ld.obstacle_name;
     }
   }
+  out.self.resize(selfPairCount());
+  out.self_distance = kInf;
+  for (int p = 0; p < selfPairCount(); ++p) {
+    SelfDistance& sd = out.self[p];
+    const Impl::SelfPair& sp = impl_->self[p];
+    sd.first = impl_->links[sp.first].name;
+    sd.second = impl_->links[sp.second].name;
+    sd.distance = options.cull && sp.round ? w.selfBound(p) : w.selfDistance(p, true);
+    out.self_distance = std::min(out.self_distance, sd.distance);
+  }
   out.narrow_phase = static_cast<int>(w.narrow - narrow0);
 }
 
@@ -523,7 +678,7 @@ void CollisionWorld::linkClearances(const Eigen::Ref<const Eigen::VectorXd>& q,
                                     CollisionWorkspace& ws, double horizon, bool penetration_depth,
                                     Eigen::Ref<Eigen::VectorXd> out,
                                     const QueryOptions& options) const {
-  checkSize("CollisionWorld::linkClearances out", linkCount(), out.size());
+  checkSize("CollisionWorld::linkClearances out", clearanceCount(), out.size());
   out.setConstant(-kInf);
   refineClearances(q, ws, horizon, penetration_depth, out, options);
 }
@@ -534,15 +689,18 @@ void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q
                                       const QueryOptions& options) const {
   CollisionWorkspace::Impl& w = *ws.impl_;
   checkWorkspace(impl_.get(), w);
-  checkSize("CollisionWorld::refineClearances bounds", linkCount(), bounds.size());
+  checkSize("CollisionWorld::refineClearances bounds", clearanceCount(), bounds.size());
   bool any = false;
-  for (int i = 0; i < linkCount(); ++i) any = any || !(bounds[i] >= horizon);
+  for (int i = 0; i < clearanceCount(); ++i) any = any || !(bounds[i] >= horizon);
   if (!any) return;  // not even forward kinematics
   w.prepare(q);
-  for (int i = 0; i < linkCount(); ++i) {
+  const int nl = linkCount();
+  for (int i = 0; i < clearanceCount(); ++i) {
     if (bounds[i] >= horizon) continue;
-    bounds[i] = w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form,
-                           nullptr, nullptr, nullptr);
+    bounds[i] =
+        i < nl ? w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form,
+                            nullptr, nullptr, nullptr)
+               : w.selfBest(i - nl, horizon, penetration_depth, options.cull, options.closed_form);
   }
 }
 

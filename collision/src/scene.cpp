@@ -203,16 +203,36 @@ Eigen::Vector3d rotationToRpy(const Eigen::Matrix3d& r) {
 }
 }  // namespace
 
+namespace {
+// A link shape as defined, in its body's frame (body -1: the arm's base).
+nlohmann::json linkShapeJson(const LinkShape& l) {
+  nlohmann::json e = {{"name", l.name},
+                      {"link", l.linkName()},
+                      {"type", linkShapeTypeName(l.type)},
+                      {"body", l.body}};
+  if (l.isRound()) {
+    e["a"] = vec(l.a);
+    e["b"] = vec(l.b);
+    e["radius"] = l.radius;
+  } else {
+    e["center"] = vec(l.pose.translation());
+    e["rpy"] = vec(rotationToRpy(l.pose.linear()));
+    if (l.type == LinkShapeType::kBox) {
+      e["size"] = vec(l.size);
+    } else {
+      e["radius"] = l.radius;
+      e["length"] = l.length;
+    }
+  }
+  return e;
+}
+}  // namespace
+
 std::string sceneToJson(const Scene& scene) {
   nlohmann::json j;
   const ArmModel& arm = scene.arm;
   nlohmann::json links = nlohmann::json::array();
-  for (const auto& l : scene.geometry.links)
-    links.push_back({{"name", l.name},
-                     {"type", l.isSphere() ? "sphere" : "capsule"},
-                     {"from_point", l.from_point},
-                     {"to_point", l.to_point},
-                     {"radius", l.radius}});
+  for (const auto& l : scene.geometry.links) links.push_back(linkShapeJson(l));
   j["arm"] = {{"name", arm.name()},
               {"joints", arm.jointNames()},
               {"base",

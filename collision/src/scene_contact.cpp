@@ -57,7 +57,7 @@ class SceneContactWorkspace final : public ContactWorkspace {
       : world(&w),
         cw(w),
         n(w.arm().dof()),
-        nl(w.linkCount()),
+        nl(w.clearanceCount()),
         disp(nl),
         scratch(nl),
         e_to(nl),
@@ -386,7 +386,7 @@ long SceneContactModel::narrowPhaseCalls(const ContactWorkspace& ws) {
 
 namespace imitate {
 
-int SceneContactModel::linkCount() const { return world_->linkCount(); }
+int SceneContactModel::linkCount() const { return world_->clearanceCount(); }
 
 void SceneContactModel::linkClearances(ContactWorkspace& base,
                                        const Eigen::Ref<const Eigen::VectorXd>& q, double horizon,

@@ -63,24 +63,49 @@ ArmData::ArmData(const ArmModel& model)
 
 ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, Eigen::Vector3d hand_offset,
                    Eigen::Isometry3d base)
-    : name_(std::move(name)), joints_(std::move(joints)), hand_offset_(hand_offset), base_(base) {
+    : ArmModel(std::move(name), std::move(joints),
+               Eigen::Isometry3d(Eigen::Translation3d(hand_offset)), base) {}
+
+ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, const Eigen::Isometry3d& tip,
+                   Eigen::Isometry3d base)
+    : name_(std::move(name)),
+      joints_(std::move(joints)),
+      hand_offset_(tip.translation()),
+      tip_(tip),
+      base_(base) {
   checkArgument(!joints_.empty(), "ArmModel needs at least one joint");
+  checkArgument(tip_.matrix().allFinite() && base_.matrix().allFinite(),
+                "ArmModel: the tip and base poses must be finite");
   const int n = dof();
   limits_.lower.resize(n);
   limits_.upper.resize(n);
+  rotated_.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     JointSpec& j = joints_[i];
     IMITATE_CHECK(j.axis.norm() > 1e-12, "ArmModel: joint '" + j.name + "' has a zero axis");
     IMITATE_CHECK(j.lower < j.upper, "ArmModel: joint '" + j.name + "' needs lower < upper");
+    IMITATE_CHECK(j.offset.allFinite() && j.rotation.allFinite(),
+                  "ArmModel: joint '" + j.name + "' has a non-finite origin");
+    IMITATE_CHECK((j.rotation.transpose() * j.rotation - Eigen::Matrix3d::Identity()).norm() < 1e-9,
+                  "ArmModel: joint '" + j.name + "' has an origin rotation that is not a rotation");
+    IMITATE_CHECK(
+        j.type == JointType::kRevolute || (std::isfinite(j.lower) && std::isfinite(j.upper)),
+        "ArmModel: prismatic joint '" + j.name + "' needs finite limits");
     j.axis.normalize();
+    rotated_[i] = j.rotation != Eigen::Matrix3d::Identity();
     limits_.lower[i] = j.lower;
     limits_.upper[i] = j.upper;
     if (i > 0) reach_ += j.offset.norm();
+    if (j.type == JointType::kPrismatic) reach_ += std::max(std::abs(j.lower), std::abs(j.upper));
   }
   reach_ += hand_offset_.norm();
   // The band where L acts must fit twice into the narrowest joint range.
   double narrowest = (limits_.upper - limits_.lower).minCoeff();
   limits_.margin = std::min(limits_.margin, 0.25 * narrowest);
+}
+
+ArmModel ArmModel::withBase(const Eigen::Isometry3d& base) const {
+  return ArmModel(name_, joints_, tip_, base);
 }
 
 std::vector<std::string> ArmModel::jointNames() const {
@@ -95,7 +120,12 @@ void ArmModel::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, Arm
   for (int i = 0; i < dof(); ++i) {
     const JointSpec& j = joints_[i];
     pose.translate(j.offset);
-    pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
+    if (rotated_[i]) pose.rotate(j.rotation);
+    if (j.type == JointType::kRevolute) {
+      pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
+    } else {
+      pose.translate(q[i] * j.axis);
+    }
     data.frames[i] = pose;
     data.points.col(i) = pose.translation();
   }
@@ -107,6 +137,11 @@ void ArmModel::computeJacobian(const Eigen::Ref<const Eigen::VectorXd>& q, ArmDa
   const Eigen::Vector3d p = data.points.col(dof());
   for (int i = 0; i < dof(); ++i) {
     const Eigen::Vector3d z = data.frames[i].linear() * joints_[i].axis;
+    if (joints_[i].type == JointType::kPrismatic) {
+      data.jacobian.block<3, 1>(0, i) = z;
+      data.jacobian.block<3, 1>(3, i).setZero();
+      continue;
+    }
     data.jacobian.block<3, 1>(0, i) = z.cross(p - data.points.col(i));
     data.jacobian.block<3, 1>(3, i) = z;
   }
@@ -202,8 +237,13 @@ Eigen::VectorXd ArmModel::inverseKinematics(const Eigen::Vector3d& target,
   }
   // Seeds: the caller's, then the middle of the box and a few deterministic spreads around it.
   std::vector<Eigen::VectorXd> seeds{seed};
-  const Eigen::VectorXd mid = 0.5 * (limits_.lower + limits_.upper);
-  const Eigen::VectorXd half = 0.5 * (limits_.upper - limits_.lower);
+  // A continuous joint's seeds spread over one turn.
+  const Eigen::VectorXd lo =
+      limits_.lower.unaryExpr([](double v) { return std::isfinite(v) ? v : -M_PI; });
+  const Eigen::VectorXd hi =
+      limits_.upper.unaryExpr([](double v) { return std::isfinite(v) ? v : M_PI; });
+  const Eigen::VectorXd mid = 0.5 * (lo + hi);
+  const Eigen::VectorXd half = 0.5 * (hi - lo);
   seeds.push_back(mid);
   for (int s = 0; s < 8; ++s) {
     Eigen::VectorXd v(dof());

@@ -33,9 +33,10 @@ CollisionWorld probeWorld(const Eigen::Vector3d& a, const Eigen::Vector3d& b, do
     length = (b - a).norm();
     base.linear() = Eigen::Quaterniond::FromTwoVectors(-Eigen::Vector3d::UnitZ(), (b - a) / length)
                         .toRotationMatrix();
-    g.links = {{"probe", 0, 1, radius}};
+    g.links = {LinkShape::capsule("probe", 0, Eigen::Vector3d::Zero(),
+                                  Eigen::Vector3d(0, 0, -length), radius)};
   } else {
-    g.links = {{"probe", 0, 0, radius}};
+    g.links = {LinkShape::sphere("probe", 0, Eigen::Vector3d::Zero(), radius)};
   }
   ArmModel arm("probe", {j}, Eigen::Vector3d(0, 0, -length), base);
   return CollisionWorld(std::move(arm), std::move(g), std::move(obstacles));
@@ -321,10 +322,8 @@ TEST(CollisionWorldTest, LeverArmsBoundEveryPointDisplacement) {
         const LinkShape& l = s.geometry.links[i];
         const double bound = u * lever.row(i).dot(dq);
         for (double f : {0.0, 0.3, 1.0}) {
-          const Eigen::Vector3d p0 =
-              (1 - f) * d0.points.col(l.from_point) + f * d0.points.col(l.to_point);
-          const Eigen::Vector3d p1 =
-              (1 - f) * d1.points.col(l.from_point) + f * d1.points.col(l.to_point);
+          const Eigen::Vector3d p0 = d0.frames[l.body] * ((1 - f) * l.a + f * l.b);
+          const Eigen::Vector3d p1 = d1.frames[l.body] * ((1 - f) * l.a + f * l.b);
           ASSERT_LE((p1 - p0).norm(), bound + 1e-12) << t;
         }
       }

@@ -71,6 +71,12 @@ struct LinkDistance {
   double radius = 0.0;                          ///< capsule radius [m]
 };
 
+/// One self-collision pair's signed distance.
+struct SelfDistance {
+  std::string_view first, second;  ///< the two link shapes' names (views into the world)
+  double distance = std::numeric_limits<double>::infinity();  ///< [m]; negative: penetration
+};
+
 /// Result of CollisionWorld::distance.
 struct DistanceResult {
   /// Smallest signed distance over the links [m]; +inf without obstacles.
@@ -80,7 +86,11 @@ struct DistanceResult {
   std::string_view link_name;
   std::string_view obstacle_name;
   std::vector<LinkDistance> links;  ///< one entry per link, in geometry().links order
-  int narrow_phase = 0;             ///< FCL distance calls the query made (measures culling)
+  /// Self-collision pairs, in geometry().self_pairs order, and their smallest distance [m]
+  /// (+inf without pairs). `distance` above is against the obstacles only.
+  std::vector<SelfDistance> self;
+  double self_distance = std::numeric_limits<double>::infinity();
+  int narrow_phase = 0;  ///< FCL distance calls the query made (measures culling)
 };
 
 /// Per-thread scratch of a CollisionWorld. Movable, not copyable.
@@ -119,19 +129,28 @@ class CollisionWorld {
   const CollisionWorldOptions& options() const;
   int linkCount() const;
   int obstacleCount() const;
-  /// links x n matrix: entry (i, j) bounds the distance of every point of link i's segment from
-  /// joint j's axis [m] (0 when joint j does not move link i). A joint-space straight move dq
-  /// (rad) therefore moves every point of link i's capsule by at most sum_j L(i, j) |dq_j|.
+  /// Self-collision pairs (geometry().self_pairs).
+  int selfPairCount() const;
+  /// Entries of a clearance vector (linkClearances): one per link (its clearance to the
+  /// obstacles), then one per self-collision pair (the pair's signed distance).
+  int clearanceCount() const;
+  /// Name of clearance entry k: the link's, or "first|second" for a self pair.
+  const std::string& clearanceName(int k) const;
+  /// clearanceCount() x n matrix. Link rows: entry (i, j) bounds the distance of every point of
+  /// link i from joint j's axis [m] (1 for a prismatic joint j; 0 when joint j does not move
+  /// link i), so a joint-space straight move dq moves every point of link i by at most
+  /// sum_j L(i, j) |dq_j|. A self pair's row is the sum of its two links' rows: a bound on how
+  /// much their distance can change.
   const Eigen::MatrixXd& leverArms() const;
   /// Upper bound on the displacement of any arm point for the joint-space straight move from
-  /// `from` to `to` (dim n, rad): max_i sum_j L(i, j) |to_j - from_j| [m].
+  /// `from` to `to` (dim n, rad): max over the link rows i of sum_j L(i, j) |to_j - from_j| [m].
   double displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
                            const Eigen::Ref<const Eigen::VectorXd>& to) const;
 
   CollisionWorkspace makeWorkspace() const { return CollisionWorkspace(*this); }
 
-  /// Whether posture q (dim n, rad) makes any link overlap any obstacle (touching counts).
-  /// Allocation-free.
+  /// Whether posture q (dim n, rad) makes any link overlap any obstacle, or a self-collision
+  /// pair overlap (touching counts). Allocation-free.
   bool collides(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
                 const QueryOptions& options = {}) const;
 
@@ -142,7 +161,8 @@ class CollisionWorld {
   DistanceResult distance(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
                           const QueryOptions& options = {}) const;
 
-  /// Per-link clearance of posture q (dim n, rad) into `out` (dim linkCount(), m), cheap where
+  /// Clearances of posture q (dim n, rad) into `out` (dim clearanceCount(), m: the links against
+  /// the obstacles, then the self-collision pairs), cheap where
   /// it may be: out[i] is link i's exact signed distance when that is below `horizon`, and
   /// otherwise a lower bound of it that is itself >= horizon. With `penetration_depth` false
   /// an overlapping pair counts as -infinity instead of paying for its depth (EPA). Exact

@@ -1,6 +1,8 @@
-// Kinematic model of a serial arm of revolute joints: forward kinematics of every joint frame and
-// of the hand point, the geometric Jacobian, joint limits with the paper's limit factor L, and
-// damped-least-squares inverse kinematics for the hand position.
+// Kinematic model of a serial arm of revolute and prismatic joints: forward kinematics of every
+// joint frame and of the hand (tool) point, the geometric Jacobian, joint limits with the paper's
+// limit factor L, and damped-least-squares inverse kinematics for the hand position. The
+// built-in HOAP-3 arm is written out in hoap3.cpp; any serial arm comes from URDF through
+// imitate::collision's loadUrdfArm (urdf_arm.hpp).
 //
 // The model is immutable; the functions that need scratch take an ArmData built from it
 // (Pinocchio's Model/Data split), so several threads can share one model.
@@ -12,15 +14,24 @@
 
 namespace imitate {
 
-/// One revolute joint. Its frame is the previous frame, translated by `offset` (expressed in the
-/// previous frame) and then rotated by the joint angle about `axis` (a unit vector in the new
-/// frame, which is the same before and after the rotation).
+enum class JointType { kRevolute, kPrismatic };
+
+/// One joint. Its frame is the previous frame (the base for the first joint), translated by
+/// `offset`, rotated by `rotation` (both expressed in the previous frame: URDF's joint origin xyz
+/// and rpy), and then moved by the joint value along or about `axis` (a unit vector in the new
+/// frame, which is the same before and after the motion). A revolute joint's value is an angle
+/// [rad], a prismatic joint's a displacement [m]. A continuous joint is revolute with infinite
+/// limits.
 struct JointSpec {
   std::string name;
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();  ///< [m], in the parent frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit rotation axis
-  double lower = -M_PI;                              ///< lower joint limit [rad]
-  double upper = M_PI;                               ///< upper joint limit [rad]
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();   ///< unit axis
+  double lower = -M_PI;                              ///< lower joint limit [rad or m]
+  double upper = M_PI;                               ///< upper joint limit [rad or m]
+  JointType type = JointType::kRevolute;
+  /// Fixed rotation after the offset (identity: HOAP-3 and any arm whose joint frames are all
+  /// parallel at q = 0).
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
 };
 
 /// Joint-space box with the smooth slow-down band of the paper's footnote 1.
@@ -57,7 +68,7 @@ class ArmModel;
 /// Scratch for kinematics: one per thread.
 struct ArmData {
   explicit ArmData(const ArmModel& model);
-  std::vector<Eigen::Isometry3d> frames;  ///< world pose of each joint frame (after rotation)
+  std::vector<Eigen::Isometry3d> frames;  ///< world pose of each joint frame (after its motion)
   Eigen::Matrix3Xd points;                ///< joint origins 0..n-1 and the hand point (column n)
   Eigen::MatrixXd jacobian;               ///< 6 x n geometric Jacobian of the hand point
 };
@@ -69,6 +80,10 @@ class ArmModel {
   /// \param base  pose of the chain's root in the world
   ArmModel(std::string name, std::vector<JointSpec> joints, Eigen::Vector3d hand_offset,
            Eigen::Isometry3d base = Eigen::Isometry3d::Identity());
+  /// As above, with a whole tool frame in the last joint's frame (its translation is the hand
+  /// point; a URDF tip link's fixed joints fold into it).
+  ArmModel(std::string name, std::vector<JointSpec> joints, const Eigen::Isometry3d& tip,
+           Eigen::Isometry3d base);
 
   /// The right arm of a HOAP-3-like humanoid: shoulder pitch, roll, yaw and elbow, upper arm
   /// 0.111 m, elbow to hand 0.171 m, software limits 1 degree inside the manual's right-arm
@@ -81,9 +96,14 @@ class ArmModel {
   const std::vector<JointSpec>& joints() const { return joints_; }
   std::vector<std::string> jointNames() const;
   const Eigen::Vector3d& handOffset() const { return hand_offset_; }
+  /// The tool frame in the last joint's frame (translation: handOffset()).
+  const Eigen::Isometry3d& tip() const { return tip_; }
   const Eigen::Isometry3d& base() const { return base_; }
+  /// The same arm with its base at `base` (world pose of the chain's root).
+  ArmModel withBase(const Eigen::Isometry3d& base) const;
   const JointLimits& limits() const { return limits_; }
-  /// Largest distance from the first joint's origin the hand can reach [m] (sum of link lengths).
+  /// Largest distance from the first joint's origin the hand can reach [m] (sum of link lengths,
+  /// prismatic travel included).
   double reach() const { return reach_; }
 
   /// Fills data.frames and data.points for posture q (dim n, rad). Allocation-free.
@@ -92,6 +112,8 @@ class ArmModel {
   void computeJacobian(const Eigen::Ref<const Eigen::VectorXd>& q, ArmData& data) const;
   /// Hand position for posture q [m]. Allocates its scratch; use forwardKinematics in loops.
   Eigen::Vector3d handPosition(const Eigen::Ref<const Eigen::VectorXd>& q) const;
+  /// World pose of the tool frame after forwardKinematics filled `data`.
+  Eigen::Isometry3d toolPose(const ArmData& data) const { return data.frames.back() * tip_; }
 
   /// A posture within the limits whose hand is at `target` (world, m). Starts from `seed`, then
   /// from a fixed set of further seeds, keeping the null-space motion near `rest`.
@@ -109,8 +131,10 @@ class ArmModel {
   std::string name_;
   std::vector<JointSpec> joints_;
   Eigen::Vector3d hand_offset_;
+  Eigen::Isometry3d tip_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d base_;
   JointLimits limits_;
+  std::vector<char> rotated_;  // joint i has a non-identity origin rotation
   double reach_ = 0.0;
 };
 
