@@ -44,6 +44,8 @@ find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(fcl CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(urdfdom CONFIG REQUIRED)
+find_package(tinyxml2 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
 # Source of truth for paths to the shared data used by tests (real data nobody here wrote).

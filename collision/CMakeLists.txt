@@ -1,5 +1,22 @@
 # imitate::collision: arm link geometry, scenes of obstacles, FCL queries and the contact model
-# the rollout uses. FCL and yaml-cpp stay private: no public header includes them.
+# the rollout uses, and arms from URDF/SRDF. FCL, yaml-cpp, urdfdom and tinyxml2 stay private: no
+# public header includes them.
+
+# The built-in robots' URDF/SRDF (pandaArm()) are compiled into the library as byte arrays:
+# embedded_robots.cpp is generated from embedded_robots.cpp.in, and editing a robot file re-runs
+# CMake, which regenerates it (configure_file rewrites it only when its content changes).
+function(imitate_embed_bytes file out_var)
+  file(READ "${file}" hex HEX)
+  string(REGEX REPLACE "([0-9a-f][0-9a-f])" "0x\\1," bytes "${hex}")
+  string(REPEAT "0x..," 16 sixteen)
+  string(REGEX REPLACE "(${sixteen})" "\\1\n" bytes "${bytes}")
+  set(${out_var} "${bytes}" PARENT_SCOPE)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${file}")
+endfunction()
+imitate_embed_bytes(${CMAKE_CURRENT_SOURCE_DIR}/robots/panda/panda.urdf IMITATE_PANDA_URDF_BYTES)
+imitate_embed_bytes(${CMAKE_CURRENT_SOURCE_DIR}/robots/panda/panda.srdf IMITATE_PANDA_SRDF_BYTES)
+configure_file(src/embedded_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp @ONLY)
+
 imitate_add_library(collision
   SOURCES
     src/obstacle.cpp
@@ -9,7 +26,13 @@ imitate_add_library(collision
     src/scene_json.cpp
     src/collision_world.cpp
     src/scene_contact.cpp
+    src/urdf_arm.cpp
+    src/urdf_xml.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp
   PUBLIC_DEPS imitate::core
-  PRIVATE_DEPS fcl yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS fcl yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model tinyxml2::tinyxml2)
+# The generated embedded_robots.cpp includes src/embedded_robots.hpp.
+target_include_directories(imitate_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/scenes)
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/robots)
