@@ -16,3 +16,4 @@ imitate_add_test(collision_problem_allocation_test SOURCES problem_allocation_te
 target_link_libraries(collision_world_test PRIVATE imitate_alloc_counter)
 target_link_libraries(collision_scene_contact_test PRIVATE imitate_alloc_counter)
 target_link_libraries(collision_problem_allocation_test PRIVATE imitate_alloc_counter)
+imitate_add_test(collision_urdf_arm_test SOURCES urdf_arm_test.cpp LIBS imitate::collision)
