@@ -34,5 +34,13 @@ imitate_add_library(collision
 # The generated embedded_robots.cpp includes src/embedded_robots.hpp.
 target_include_directories(imitate_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 
+# The built-in scenes' YAML, compiled into the library (Scene::builtin).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${CMAKE_CURRENT_SOURCE_DIR}/scenes/panda.yaml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/panda.yaml IMITATE_PANDA_SCENE_YAML)
+configure_file(src/scenes_builtin.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scenes_builtin.hpp
+               @ONLY)
+target_include_directories(imitate_collision PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/scenes)
 install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/robots)

@@ -8,6 +8,7 @@
 #include "imitate/collision/collision_world.hpp"
 #include "imitate/core/error.hpp"
 #include "scene_check.hpp"
+#include "scenes_builtin.hpp"
 
 namespace imitate {
 
@@ -49,6 +50,14 @@ Scene Scene::paperDefault() {
                     Eigen::Vector3d(0.0, 0.0, kPlateYaw)));
   return s;
 }
+
+Scene Scene::builtin(const std::string& name) {
+  if (name == "paper") return paperDefault();
+  if (name == "panda") return parseScene(detail::kPandaSceneYaml, "builtin scene 'panda'");
+  throw InputError("unknown built-in scene '" + name + "' (valid: paper, panda)");
+}
+
+std::vector<std::string> Scene::builtinNames() { return {"paper", "panda"}; }
 
 Obstacle Scene::boxObstacle() const {
   const Eigen::Vector3d half = 0.5 * task.box_size;
@@ -148,6 +157,13 @@ void checkScene(const Scene& scene, const FieldLocator& where) {
     if (!world.collides(q, ws)) return {};
     const DistanceResult d = world.distance(q, ws);
     std::ostringstream msg;
+    if (d.self_distance < d.distance) {
+      for (const auto& sd : d.self)
+        if (sd.distance == d.self_distance)
+          msg << "in self-collision (links '" << sd.first << "' and '" << sd.second
+              << "', penetration " << std::max(0.0, -sd.distance) << " m)";
+      return msg.str();
+    }
     msg << "inside obstacle '" << d.obstacle_name << "' (link '" << d.link_name << "', penetration "
         << std::max(0.0, -d.distance) << " m)";
     return msg.str();
@@ -228,12 +244,80 @@ nlohmann::json linkShapeJson(const LinkShape& l) {
 }
 }  // namespace
 
+namespace {
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+nlohmann::json postureReport(const Scene& scene, const CollisionWorld& world,
+                             const Eigen::VectorXd& q) {
+  auto ws = world.makeWorkspace();
+  const DistanceResult d = world.distance(q, ws);
+  nlohmann::json j;
+  j["q"] = vec(q);
+  j["collision"] = world.collides(q, ws);
+  j["distance"] = finiteOrNull(std::min(d.distance, d.self_distance));
+  j["obstacle_distance"] = finiteOrNull(d.distance);
+  j["nearest"] = d.link >= 0 && d.obstacle >= 0
+                     ? nlohmann::json{{"link", std::string(d.link_name)},
+                                      {"obstacle", std::string(d.obstacle_name)}}
+                     : nlohmann::json();
+  ArmData data(scene.arm);
+  scene.arm.forwardKinematics(q, data);
+  nlohmann::json shapes = nlohmann::json::array();
+  for (size_t i = 0; i < scene.geometry.links.size(); ++i) {
+    const LinkShape& l = scene.geometry.links[i];
+    const Eigen::Isometry3d& frame = l.body < 0 ? scene.arm.base() : data.frames[l.body];
+    nlohmann::json e = {{"name", l.name},
+                        {"link", l.linkName()},
+                        {"type", linkShapeTypeName(l.type)},
+                        {"distance", finiteOrNull(d.links[i].distance)}};
+    if (l.isRound()) {
+      e["a"] = vec(frame * l.a);
+      e["b"] = vec(frame * l.b);
+      e["radius"] = l.radius;
+    } else {
+      const Eigen::Isometry3d pose = frame * l.pose;
+      e["center"] = vec(pose.translation());
+      e["rpy"] = vec(rotationToRpy(pose.linear()));
+      if (l.type == LinkShapeType::kBox) {
+        e["size"] = vec(l.size);
+      } else {
+        e["radius"] = l.radius;
+        e["length"] = l.length;
+      }
+    }
+    shapes.push_back(e);
+  }
+  j["links"] = shapes;
+  j["hand"] = vec(data.points.col(scene.arm.dof()));
+  nlohmann::json self = nlohmann::json::array();
+  for (const auto& sd : d.self)
+    self.push_back({{"first", std::string(sd.first)},
+                    {"second", std::string(sd.second)},
+                    {"distance", sd.distance}});
+  j["self_collision"] = self;
+  j["self_distance"] = finiteOrNull(d.self_distance);
+  return j;
+}
+}  // namespace
+
+std::string postureReportJson(const Scene& scene, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (q.size() != scene.arm.dof())
+    throw InputError("posture: expected " + std::to_string(scene.arm.dof()) +
+                     " joint values, got " + std::to_string(q.size()));
+  if (!q.allFinite()) throw InputError("posture: joint values must be finite");
+  const CollisionWorld world(scene);
+  return postureReport(scene, world, q).dump(2);
+}
+
 std::string sceneToJson(const Scene& scene) {
   nlohmann::json j;
   const ArmModel& arm = scene.arm;
   nlohmann::json links = nlohmann::json::array();
   for (const auto& l : scene.geometry.links) links.push_back(linkShapeJson(l));
   j["arm"] = {{"name", arm.name()},
+              {"source", scene.arm_name},
               {"joints", arm.jointNames()},
               {"base",
                {{"position", vec(arm.base().translation())},
@@ -262,7 +346,10 @@ std::string sceneToJson(const Scene& scene) {
     hands.push_back(vec(arm.handPosition(q)));
   }
   j["starts"] = {{"postures", postures}, {"hand", hands}};
-  j["goal_posture"] = vec(scene.task.goalPosture(arm));
+  const Eigen::VectorXd goal = scene.task.goalPosture(arm);
+  j["goal_posture"] = vec(goal);
+  // The arm at the goal posture, in world coordinates (the same report as `imitate check`).
+  j["at_goal"] = postureReport(scene, CollisionWorld(scene), goal);
   return j.dump(2);
 }
 

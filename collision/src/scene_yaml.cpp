@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "imitate/collision/scene.hpp"
+#include "imitate/collision/urdf_arm.hpp"
 #include "imitate/core/error.hpp"
 #include "scene_check.hpp"
 
@@ -159,27 +160,90 @@ Obstacle readObstacle(Reader& r, const YAML::Node& node, const std::string& fiel
   return o;
 }
 
-void readArm(Reader& r, const YAML::Node& node, Scene& scene) {
-  r.keys(node, "arm", {"base", "radii"});
+Eigen::Isometry3d readPose(Reader& r, const YAML::Node& base, const std::string& field) {
+  r.keys(base, field, {"position", "rpy"});
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  if (const YAML::Node p = base["position"]) pose.translation() = r.vec3(p, field + ".position");
+  if (const YAML::Node rpy = base["rpy"])
+    pose.linear() = rpyToRotation(r.vec3(rpy, field + ".rpy"));
+  return pose;
+}
+
+// A path in a scene file, relative to the file's folder.
+std::string resolvePath(const std::string& path, const std::string& scene_dir) {
+  if (path.empty() || path[0] == '/' || scene_dir.empty()) return path;
+  return scene_dir + "/" + path;
+}
+
+void useUrdfArm(Scene& scene, UrdfArm urdf, const std::string& name) {
+  scene.arm = std::move(urdf.arm);
+  scene.geometry = std::move(urdf.geometry);
+  scene.arm_name = name;
+  const auto it = urdf.postures.find("default");
+  scene.task.rest = it != urdf.postures.end()
+                        ? it->second
+                        : Eigen::VectorXd(0.5 * (scene.arm.limits().lower.cwiseMax(-M_PI) +
+                                                 scene.arm.limits().upper.cwiseMin(M_PI)));
+}
+
+// `arm: hoap3`, `arm: panda`, or a map: {builtin: hoap3|panda, base, radii} or
+// {urdf, srdf, base_link, tip_link, self_collision, base}.
+void readArm(Reader& r, const YAML::Node& node, Scene& scene, const std::string& scene_dir) {
   r.record("arm", node);
-  if (const YAML::Node base = node["base"]) {
-    r.keys(base, "arm.base", {"position", "rpy"});
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    if (const YAML::Node p = base["position"]) pose.translation() = r.vec3(p, "arm.base.position");
-    if (const YAML::Node rpy = base["rpy"])
-      pose.linear() = rpyToRotation(r.vec3(rpy, "arm.base.rpy"));
-    scene.arm = ArmModel::hoap3(pose);
+  std::string builtin = "hoap3";
+  if (node.IsScalar()) {
+    builtin = r.text(node, "arm");
+  } else {
+    r.keys(node, "arm",
+           {"builtin", "base", "radii", "urdf", "srdf", "base_link", "tip_link", "self_collision"});
+    if (const YAML::Node b = node["builtin"]) builtin = r.text(b, "arm.builtin");
   }
-  if (const YAML::Node radii = node["radii"]) {
+  const bool is_map = node.IsMap();
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  if (is_map && node["base"]) base = readPose(r, node["base"], "arm.base");
+  if (is_map && node["urdf"]) {
+    if (node["builtin"]) r.fail(node["builtin"], "arm.builtin", "give either builtin or urdf");
+    UrdfArmOptions o;
+    o.base = base;
+    if (const YAML::Node v = node["base_link"]) o.base_link = r.text(v, "arm.base_link");
+    if (const YAML::Node v = node["tip_link"]) o.tip_link = r.text(v, "arm.tip_link");
+    if (const YAML::Node v = node["self_collision"])
+      o.self_collision = r.boolean(v, "arm.self_collision");
+    const std::string urdf = resolvePath(r.text(node["urdf"], "arm.urdf"), scene_dir);
+    const std::string srdf =
+        node["srdf"] ? resolvePath(r.text(node["srdf"], "arm.srdf"), scene_dir) : "";
+    try {
+      useUrdfArm(scene, loadUrdfArm(urdf, srdf, o), "urdf:" + urdf);
+    } catch (const InputError& e) {
+      r.fail(node["urdf"], "arm.urdf", e.what());
+    }
+  } else if (builtin == "panda") {
+    UrdfArmOptions o;
+    o.base = base;
+    if (is_map && node["self_collision"])
+      o.self_collision = r.boolean(node["self_collision"], "arm.self_collision");
+    useUrdfArm(scene, pandaArm(o), "panda");
+  } else if (builtin == "hoap3") {
+    if (is_map && (node["base_link"] || node["tip_link"] || node["srdf"]))
+      r.fail(node, "arm", "base_link, tip_link and srdf need urdf");
+    scene.arm = ArmModel::hoap3(base);
+    scene.arm_name = "hoap3";
+  } else {
+    r.fail(is_map ? node["builtin"] : node, is_map ? "arm.builtin" : "arm",
+           "unknown arm '" + builtin + "' (valid: hoap3, panda, or a map with urdf: FILE)");
+  }
+  const YAML::Node radii = is_map ? node["radii"] : YAML::Node();
+  if (is_map && radii) {
     r.expectMap(radii, "arm.radii");
     r.record("arm.radii", radii);
     for (auto it = radii.begin(); it != radii.end(); ++it) {
       const std::string name = it->first.Scalar();
       const std::string field = "arm.radii." + name;
       const int k = scene.geometry.find(name);
-      if (k < 0) {
+      if (k < 0 || !scene.geometry.links[k].isRound()) {
         std::string list;
-        for (const auto& l : scene.geometry.links) list += (list.empty() ? "" : ", ") + l.name;
+        for (const auto& l : scene.geometry.links)
+          if (l.isRound()) list += (list.empty() ? "" : ", ") + l.name;
         r.fail(it->first, field, "unknown link (valid: " + list + ")");
       }
       scene.geometry.links[k].radius = r.positive(it->second, field);
@@ -218,6 +282,11 @@ void readStarts(Reader& r, const YAML::Node& node, ReachingTask& task, int dof) 
 }  // namespace
 
 Scene parseScene(const std::string& yaml_text, const std::string& source) {
+  return parseScene(yaml_text, source, "");
+}
+
+Scene parseScene(const std::string& yaml_text, const std::string& source,
+                 const std::string& scene_dir) {
   Reader r(source);
   YAML::Node loaded;
   try {
@@ -233,9 +302,13 @@ Scene parseScene(const std::string& yaml_text, const std::string& source) {
     detail::checkScene(scene, [&](const std::string& f) { return r.locate(f); });
     return scene;
   }
-  r.keys(root, "", {"arm", "table", "box", "target", "obstacles", "starts"});
+  r.keys(root, "", {"arm", "rest", "table", "box", "target", "obstacles", "starts"});
 
-  if (const YAML::Node arm = root["arm"]) readArm(r, arm, scene);
+  if (const YAML::Node arm = root["arm"]) readArm(r, arm, scene, scene_dir);
+  if (const YAML::Node rest = root["rest"]) {
+    r.record("rest", rest);
+    scene.task.rest = r.vector(rest, "rest", scene.arm.dof());
+  }
   if (const YAML::Node table = root["table"]) {
     r.keys(table, "table", {"height"});
     r.record("table", table);
@@ -275,7 +348,8 @@ Scene loadScene(const std::string& path) {
   if (!in) throw InputError(path + ": cannot open the scene file");
   std::stringstream text;
   text << in.rdbuf();
-  return parseScene(text.str(), path);
+  const auto slash = path.find_last_of('/');
+  return parseScene(text.str(), path, slash == std::string::npos ? "." : path.substr(0, slash));
 }
 
 }  // namespace imitate

@@ -51,10 +51,12 @@ void registerRolloutCommands(CLI::App& app) {
     auto a = std::make_shared<CheckArgs>();
     auto* sub = app.add_subcommand(
         "check",
-        "Collision check of one posture: JSON with collision, signed distance (negative: "
-        "penetration depth), the nearest link and obstacle, each link capsule's world endpoints "
-        "and radius, and the hand position.");
-    sub->add_option("--scene", a->scene, "Scene YAML (default: the built-in paper scene)");
+        "Collision check of one posture: JSON with collision (obstacles or self), signed "
+        "distance (negative: penetration depth), the nearest link and obstacle, every collision "
+        "shape in world coordinates (capsules as a, b, radius, named after their URDF link), the "
+        "hand position, and each self-collision pair with its distance.");
+    sub->add_option("--scene", a->scene,
+                    "Scene YAML, or a built-in scene: paper (the default) or panda");
     sub->add_option("--q", a->q, "Posture q0,q1,... [rad] (use --q=... for negative values)")
         ->required();
     addCommand(app, sub, [a]() {
@@ -63,30 +65,7 @@ void registerRolloutCommands(CLI::App& app) {
       if (q.size() != scene->arm.dof())
         throw InputError("--q: expected " + std::to_string(scene->arm.dof()) +
                          " joint values, got " + std::to_string(q.size()));
-      const CollisionWorld world(*scene);
-      auto ws = world.makeWorkspace();
-      const DistanceResult d = world.distance(q, ws);
-      nlohmann::json j;
-      j["collision"] = world.collides(q, ws);
-      j["distance"] =
-          std::isfinite(d.distance) ? nlohmann::json(d.distance) : nlohmann::json(nullptr);
-      if (d.link >= 0 && d.obstacle >= 0)
-        j["nearest"] = {{"link", std::string(d.link_name)},
-                        {"obstacle", std::string(d.obstacle_name)}};
-      else
-        j["nearest"] = nullptr;
-      nlohmann::json links = nlohmann::json::array();
-      for (const auto& l : d.links) {
-        links.push_back({{"name", std::string(l.name)},
-                         {"a", {l.a.x(), l.a.y(), l.a.z()}},
-                         {"b", {l.b.x(), l.b.y(), l.b.z()}},
-                         {"radius", l.radius},
-                         {"distance", std::isfinite(l.distance) ? nlohmann::json(l.distance)
-                                                                : nlohmann::json(nullptr)}});
-      }
-      j["links"] = links;
-      const Eigen::Vector3d hand = scene->arm.handPosition(q);
-      j["hand"] = {hand.x(), hand.y(), hand.z()};
+      nlohmann::json j = nlohmann::json::parse(postureReportJson(*scene, q));
       printJson(j);
     });
   }
@@ -95,8 +74,10 @@ void registerRolloutCommands(CLI::App& app) {
     auto* sub = app.add_subcommand(
         "scene",
         "Write the resolved scene as JSON: obstacles, target, starts as joint vectors, goal "
-        "posture and the arm geometry.");
-    sub->add_option("--scene", a->scene, "Scene YAML (default: the built-in paper scene)");
+        "posture, the arm geometry, and the arm at the goal posture in world coordinates "
+        "(at_goal: every shape, the hand, the self-collision pairs with their distances).");
+    sub->add_option("--scene", a->scene,
+                    "Scene YAML, or a built-in scene: paper (the default) or panda");
     sub->add_option("--out", a->out, "Output JSON")->required();
     addCommand(app, sub, [a]() {
       auto scene = resolveScene(a->scene);

@@ -1,5 +1,7 @@
 #include "imitate/experiments/problem_setup.hpp"
 
+#include <fstream>
+
 #include "imitate/collision/scene.hpp"
 #include "imitate/collision/scene_contact.hpp"
 #include "imitate/core/error.hpp"
@@ -48,6 +50,10 @@ std::shared_ptr<const ContactModel> contactFor(const Scene& scene, ContactChoice
 
 std::shared_ptr<const Scene> resolveScene(const std::string& path) {
   if (path.empty()) return std::make_shared<const Scene>(Scene::paperDefault());
+  // A built-in name, unless a file of that name is there.
+  for (const auto& name : Scene::builtinNames())
+    if (path == name && !std::ifstream(path))
+      return std::make_shared<const Scene>(Scene::builtin(name));
   return std::make_shared<const Scene>(loadScene(path));
 }
 

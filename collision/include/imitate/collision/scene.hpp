@@ -5,9 +5,20 @@
 // YAML schema (every key is optional; an omitted key takes the paper's value, except
 // `obstacles` and `table`, which default to none; unknown keys are errors):
 //
+//   arm: hoap3                     # or panda, or a map:
 //   arm:
-//     base: {position: [x, y, z], rpy: [roll, pitch, yaw]}   # shoulder pose [m, rad]
-//     radii: {upper_arm: 0.025, forearm: 0.02, hand: 0.025}   # link radius by link name [m]
+//     builtin: hoap3               # hoap3 (default) or panda
+//     base: {position: [x, y, z], rpy: [roll, pitch, yaw]}   # pose of the arm's root [m, rad]
+//     radii: {upper_arm: 0.025, forearm: 0.02, hand: 0.025}   # round shape radius by name [m]
+//   arm:                           # any serial arm from URDF (urdf_arm.hpp)
+//     urdf: robots/my_arm.urdf     # relative paths resolve against the scene file's folder
+//     srdf: robots/my_arm.srdf     # optional: disable_collisions, the `default` posture, tip
+//     base_link: base              # optional (default: the URDF's root)
+//     tip_link: tool               # optional (default: the SRDF end effector's parent link)
+//     self_collision: true         # optional (default true for URDF arms and the Panda)
+//     base: {position: [x, y, z], rpy: [roll, pitch, yaw]}
+//   rest: [q0, q1, ...]            # IK seed and null-space rest posture [rad]; default: the
+//                                  # SRDF's `default` posture, or HOAP-3's (0.8, -0.3, 0, -1)
 //   table: {height: -0.25}         # z of a table top [m]: a 2 m x 2 m x 2 cm slab below it
 //                                  # (the paper's lowest start puts the hand at z = -0.205)
 //   box:                           # the box the object goes into
@@ -22,7 +33,7 @@
 //   starts:                        # exactly one of:
 //     line: {from: [x, y, z], to: [x, y, z], count: 23}   # hand positions, start 1 = `from`
 //     points: [[x, y, z], ...]                             # hand positions [m]
-//     postures: [[q0, q1, q2, q3], ...]                    # joint angles [rad]
+//     postures: [[q0, q1, q2, q3], ...]                    # joint values [rad, m]
 //
 // The box as an obstacle: the object is put *into* the box, so the hand must reach the target
 // just above the box's top. The "box" obstacle is the task box with its top lowered, when
@@ -44,6 +55,8 @@
 namespace imitate {
 
 struct Scene {
+  /// "hoap3", "panda" or "urdf:<path>": where the arm came from.
+  std::string arm_name = "hoap3";
   ArmModel arm = ArmModel::hoap3();
   ArmGeometry geometry = ArmGeometry::hoap3();
   ReachingTask task = ReachingTask::paperDefault();
@@ -56,6 +69,12 @@ struct Scene {
   /// The paper's task (ReachingTask::paperDefault()) with one thin plate between the starts and
   /// the box, and no table. Every number is in scene.cpp.
   static Scene paperDefault();
+  /// A built-in scene by name: "paper" (paperDefault()) or "panda" (collision/scenes/panda.yaml,
+  /// built into the library: the Panda putting an object into a box on a table, a plate in the
+  /// way). Throws InputError listing the names for an unknown one.
+  static Scene builtin(const std::string& name);
+  /// The names builtin() knows.
+  static std::vector<std::string> builtinNames();
 
   /// The task box as an obstacle named "box", its top lowered to clear the hand at the target.
   /// Throws InputError when the target is too low above the box's bottom for that.
@@ -78,10 +97,21 @@ void validateScene(const Scene& scene, const std::string& source = "scene");
 Scene loadScene(const std::string& path);
 /// As loadScene, from YAML text; `source` names it in error messages.
 Scene parseScene(const std::string& yaml_text, const std::string& source = "<string>");
+/// As above; relative file paths in the scene (URDF, SRDF) resolve against `scene_dir`.
+Scene parseScene(const std::string& yaml_text, const std::string& source,
+                 const std::string& scene_dir);
 
 /// The resolved scene as JSON: every obstacle (with the box and the table), the box and target,
 /// the starts as joint vectors (and hand points), the goal posture and the arm's links.
 std::string sceneToJson(const Scene& scene);
+
+/// The arm at posture q (dim n) in the scene, as JSON: collision (obstacles or self), the
+/// smallest signed distance over both ("distance") and to the obstacles alone, the nearest link
+/// and obstacle, every collision shape in world coordinates (round shapes as a, b, radius; boxes
+/// and cylinders as center, rpy and size or radius and length) named after its URDF link, with
+/// its obstacle distance, the hand point, and each self-collision pair with its distance.
+/// Throws InputError for a posture of the wrong size or with non-finite values.
+std::string postureReportJson(const Scene& scene, const Eigen::Ref<const Eigen::VectorXd>& q);
 
 /// The shapes of a resolved scene read back from sceneToJson's JSON (for drawing it): the
 /// obstacles as a CollisionWorld holds them (the box and the table included), the task box as
