@@ -285,6 +285,66 @@ BENCHMARK(BM_RolloutSteps)
     ->ArgNames({"steps", "obstacles"})
     ->Unit(benchmark::kMicrosecond);
 
+// The Panda (7 DOF, 13 capsules, its self-collision pairs) on the built-in `panda` scene: whole
+// 200-step rollouts from start `start` with fresh exploration, with the contact model (obstacles
+// and self-collision, block mode) or unchecked (no contact model). The target: >= 20,000
+// checked rollouts/s on one thread, and checked/unchecked <= 3.
+struct PandaFixture {
+  Scene scene = Scene::builtin("panda");
+  VelocityModel model = learnDefaultModel(scene.arm, scene.task);
+};
+const PandaFixture& pandaFixture() {
+  static const PandaFixture f;
+  return f;
+}
+
+void BM_PandaRollout(benchmark::State& state) {
+  const auto& f = pandaFixture();
+  const int start = static_cast<int>(state.range(0));
+  const bool checked = state.range(1) != 0;
+  std::shared_ptr<const ContactModel> contact;
+  std::shared_ptr<const CollisionWorld> world;
+  if (checked) {
+    world = std::make_shared<const CollisionWorld>(f.scene);
+    contact = std::make_shared<SceneContactModel>(world);
+  }
+  const Problem p(std::make_shared<const ArmModel>(f.scene.arm), f.model, ProblemOptions{},
+                  f.scene.task.startPostures(f.scene.arm)[start],
+                  f.scene.task.goalPosture(f.scene.arm), contact);
+  auto ws = p.makeWorkspace();
+  Rng rng(5);
+  std::vector<Eigen::MatrixXd> noise;
+  for (int r = 0; r < 64; ++r) {
+    Eigen::MatrixXd e(p.dim(), p.steps());
+    for (int i = 0; i < e.size(); ++i) e.data()[i] = 0.05 * rng.normal();
+    noise.push_back(e);
+  }
+  size_t r = 0;
+  long contacts = 0;
+  for (auto _ : state) {
+    const Rollout& out = p.evaluate(p.initialParameters(), noise[r++ & 63], *ws);
+    contacts += out.collided;
+    benchmark::DoNotOptimize(out.reward.total);
+  }
+  state.counters["start"] = start + 1;
+  state.counters["checked"] = checked;
+  state.counters["steps"] = p.steps();
+  state.counters["collided"] = static_cast<double>(contacts) / state.iterations();
+  state.counters["rollouts/s"] =
+      benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
+  if (checked) {
+    state.counters["self_pairs"] = world->selfPairCount();
+    const ContactCounters& c = SceneContactModel::counters(*ws->contact);
+    state.counters["certified"] = static_cast<double>(c.certified) / std::max(1L, c.steps);
+    state.counters["fcl/rollout"] =
+        static_cast<double>(SceneContactModel::narrowPhaseCalls(*ws->contact)) / state.iterations();
+  }
+}
+BENCHMARK(BM_PandaRollout)
+    ->ArgsProduct({{0, 11, 22}, {0, 1}})
+    ->ArgNames({"start", "checked"})
+    ->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 
 BENCHMARK_MAIN();

@@ -1,5 +1,7 @@
 #include "imitate/experiments/experiment_spec.hpp"
 
+#include "imitate/collision/scene.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
@@ -164,6 +166,9 @@ void parseBudget(const Ctx& c, const YAML::Node& n, const std::string& field, Bu
 
 std::string resolvePath(const std::string& base_dir, const std::string& p) {
   if (p.empty() || p == "default") return "";
+  // A built-in scene's name stays a name (resolveScene knows it).
+  for (const auto& name : Scene::builtinNames())
+    if (p == name) return p;
   const std::filesystem::path path(p);
   return path.is_absolute() ? p : (std::filesystem::path(base_dir) / path).string();
 }

@@ -18,3 +18,5 @@ imitate_add_test(experiments_problem_options_test SOURCES problem_options_test.c
 add_dependencies(experiments_problem_options_test imitate)
 imitate_add_test(experiments_method_options_test SOURCES method_options_test.cpp LIBS imitate::experiments)
 imitate_add_test(experiments_hybrid_methods_test SOURCES hybrid_methods_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_panda_protocol_test SOURCES panda_protocol_test.cpp
+  LIBS imitate::experiments nlohmann_json::nlohmann_json)
