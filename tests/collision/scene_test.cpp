@@ -276,3 +276,51 @@ TEST(SceneTest, JsonHoldsTheResolvedScene) {
 
 }  // namespace
 }  // namespace imitate
+
+namespace imitate {
+namespace {
+
+TEST(SceneArmTest, TheArmComesFromItsNameOrAUrdfRelativeToTheSceneFile) {
+  EXPECT_EQ(parseScene("arm: hoap3\n").arm.dof(), 4);
+  try {
+    parseScene("arm: robot9\n", "s.yaml");
+    FAIL() << "an unknown arm must be an error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("s.yaml:1:6: arm: unknown arm 'robot9'"));
+  }
+  // A scene file next to tests/data: its urdf path resolves against the file's folder, and the
+  // URDF HOAP-3 is the built-in one, so with the default rest posture (a URDF without an SRDF
+  // has none: its rest is the middle of the limits) the goal equals the default scene's.
+  const std::string dir = std::string(IMITATE_SOURCE_DIR) + "/tests/data";
+  const Scene s =
+      parseScene("arm: {urdf: hoap3.urdf}\nrest: [0.8, -0.3, 0.0, -1.0]\n", "x.yaml", dir);
+  EXPECT_EQ(s.arm.dof(), 4);
+  EXPECT_EQ(s.arm_name, "urdf:" + dir + "/hoap3.urdf");
+  const Scene d = Scene::paperDefault();
+  EXPECT_EQ(s.task.goalPosture(s.arm), parseScene("", "y.yaml").task.goalPosture(d.arm));
+  try {
+    parseScene("arm: {urdf: missing.urdf}\n", "z.yaml", dir);
+    FAIL() << "a missing URDF must be an error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("z.yaml:1:"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("missing.urdf"));
+  }
+}
+
+TEST(SceneArmTest, AStartInSelfCollisionIsAnInputErrorNamingTheLinks) {
+  // The Panda folded onto itself: elbow fully bent, wrist turned back toward the shoulder.
+  const std::string yaml =
+      "arm: panda\nrest: [0.0, -0.785398, 0.0, -2.35619, 0.0, 1.5707, 0.785398]\n"
+      "box: {center: [0.5, 0.1, -0.01], size: [0.1, 0.1, 0.18]}\ntarget: [0.5, 0.1, 0.1]\n"
+      "starts: {postures: [[0.0, 1.2, 0.0, -3.0, 0.0, 3.7, 0.0]]}\n";
+  try {
+    parseScene(yaml, "fold.yaml");
+    FAIL() << "a start in self-collision must be an error";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("fold.yaml:5:"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("self-collision"));
+  }
+}
+
+}  // namespace
+}  // namespace imitate
