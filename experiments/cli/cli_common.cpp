@@ -98,7 +98,8 @@ void addCommand(CLI::App& app, CLI::App* sub, std::function<void()> run) {
 namespace imitate::cli {
 
 void ProblemFlags::add(CLI::App* sub, bool allow_no_arm) {
-  sub->add_option("--scene", scene, "Scene YAML, or a built-in scene: paper (the default) or panda");
+  sub->add_option("--scene", scene,
+                  "Scene YAML, or a built-in scene: paper (the default) or panda");
   sub->add_option("--model", model,
                   "Model JSON (default: learned from the default synthetic demonstrations)");
   auto* si = sub->add_option("--start-index", start_index,

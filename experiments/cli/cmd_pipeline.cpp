@@ -47,7 +47,8 @@ void registerPipelineCommands(CLI::App& app) {
         "demos",
         "Synthesise demonstrations of the box task (a seeded stand-in for the paper's "
         "kinesthetic recordings): CSV in long format demo,t,<joint names> (s, rad).");
-    sub->add_option("--scene", a->scene, "Scene YAML, or a built-in scene: paper (the default) or panda");
+    sub->add_option("--scene", a->scene,
+                    "Scene YAML, or a built-in scene: paper (the default) or panda");
     sub->add_option("--count", a->count, "Number of demonstrations")
         ->capture_default_str()
         ->check(CLI::Range(1, 100000));
