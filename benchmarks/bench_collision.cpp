@@ -336,6 +336,8 @@ void BM_PandaRollout(benchmark::State& state) {
     state.counters["self_pairs"] = world->selfPairCount();
     const ContactCounters& c = SceneContactModel::counters(*ws->contact);
     state.counters["certified"] = static_cast<double>(c.certified) / std::max(1L, c.steps);
+    state.counters["refresh/rollout"] = static_cast<double>(c.refreshes) / state.iterations();
+    state.counters["samples/rollout"] = static_cast<double>(c.samples) / state.iterations();
     state.counters["fcl/rollout"] =
         static_cast<double>(SceneContactModel::narrowPhaseCalls(*ws->contact)) / state.iterations();
   }

@@ -690,12 +690,12 @@ void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q
   CollisionWorkspace::Impl& w = *ws.impl_;
   checkWorkspace(impl_.get(), w);
   checkSize("CollisionWorld::refineClearances bounds", clearanceCount(), bounds.size());
+  const int nl = linkCount(), nc = clearanceCount();
   bool any = false;
-  for (int i = 0; i < clearanceCount(); ++i) any = any || !(bounds[i] >= horizon);
+  for (int i = 0; i < nc; ++i) any = any || !(bounds[i] >= horizon);
   if (!any) return;  // not even forward kinematics
   w.prepare(q);
-  const int nl = linkCount();
-  for (int i = 0; i < clearanceCount(); ++i) {
+  for (int i = 0; i < nc; ++i) {
     if (bounds[i] >= horizon) continue;
     bounds[i] =
         i < nl ? w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form,

@@ -58,9 +58,12 @@ class SceneContactWorkspace final : public ContactWorkspace {
         cw(w),
         n(w.arm().dof()),
         nl(w.clearanceCount()),
+        links(w.linkCount()),
+        self_lever(n),
         disp(nl),
         scratch(nl),
         e_to(nl),
+        e_from(nl),
         last_e(nl),
         last_to(n),
         q(n),
@@ -70,16 +73,26 @@ class SceneContactWorkspace final : public ContactWorkspace {
         end_q(n) {
     cache_q.setZero();
     cache.setConstant(-kInf);
+    // Joint by joint, the largest lever of any self pair: one bound for all of them.
+    self_lever.setZero();
+    const Eigen::MatrixXd& lever = w.leverArms();
+    for (int p = links; p < nl; ++p) self_lever = self_lever.cwiseMax(lever.row(p).transpose());
   }
 
   const CollisionWorld* world;
   CollisionWorkspace cw;
   int n, nl;
-  Eigen::VectorXd disp;     // per link: largest point displacement over the whole step [m]
-  Eigen::VectorXd scratch;  // per link clearances of a sweep sample
+  // Clearance entries 0..links-1 are the links; links..nl-1 the self pairs, which the per-step
+  // certificate checks together: their smallest cached value against self_lever's bound.
+  int links;
+  Eigen::VectorXd self_lever;
+  double self_min = -kInf;   // smallest cached self-pair value (at cache_q)
+  double last_self_e = 0.0;  // self_lever's displacement from cache_q to last_to
+  Eigen::VectorXd disp;      // per link: largest point displacement over the whole step [m]
+  Eigen::VectorXd scratch;   // per link clearances of a sweep sample
   // Per link: largest point displacement from the cache posture to this step's `to`, and to
   // `last_to` (the last step's end) when `have_last`, so a continuing step reuses it.
-  Eigen::VectorXd e_to, last_e;
+  Eigen::VectorXd e_to, e_from, last_e;
   Eigen::VectorXd last_to;
   bool have_last = false;
   Eigen::VectorXd q;  // a sub-posture of the sweep
@@ -136,11 +149,15 @@ class Stepper {
   // are not queried again. Returns the minimum.
   double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth) {
     ++ws_.counters.refreshes;
-    for (int i = 0; i < ws_.nl; ++i)
-      ws_.cache[i] = ws_.cache_valid
-                         ? ws_.cache[i] - detail::linkDisplacement(lever_, i, q, ws_.cache_q)
-                         : -kInf;
+    if (ws_.cache_valid) {
+      detail::linkDisplacements(lever_, q, ws_.cache_q, ws_.e_from);
+      ws_.cache -= ws_.e_from;
+    } else {
+      ws_.cache.setConstant(-kInf);
+    }
     world_.refineClearances(q, ws_.cw, horizon, depth, ws_.cache, query_);
+    ws_.self_min = ws_.nl > ws_.links ? ws_.cache.tail(ws_.nl - ws_.links).minCoeff() : kInf;
+    ws_.last_self_e = 0.0;
     ws_.cache_q = q;
     ws_.cache_valid = true;
     ws_.last_to = q;  // the next step most likely starts here, at no distance from the cache
@@ -174,9 +191,9 @@ class Stepper {
   double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from) const {
     if (!ws_.cache_valid) return 0.0;
     double s = kInf;
+    detail::linkDisplacements(lever_, from, ws_.cache_q, ws_.e_from);
     for (int i = 0; i < ws_.nl; ++i) {
-      const double room =
-          ws_.cache[i] - detail::linkDisplacement(lever_, i, from, ws_.cache_q) - o_.certify_margin;
+      const double room = ws_.cache[i] - ws_.e_from[i] - o_.certify_margin;
       if (ws_.disp[i] > 0.0) {
         s = std::min(s, room / ws_.disp[i]);
       } else if (room <= 0.0) {
@@ -245,38 +262,49 @@ double SceneContactModel::step(ContactWorkspace& base,
   // segment, so its largest value relative to the cache posture is at `from` or `to`. This is
   // the common case and costs a few dozen multiplications.
   if (ws.cache_valid) {
+    // The links one by one; the self pairs (if any) together, by the smallest cached pair
+    // value and the largest pair lever, a weaker bound that is cheap and, pairs being far apart
+    // in most postures, almost always enough.
     const bool continuing = ws.have_last && same(from, ws.last_to);
     double worst = kInf, at_to = kInf;
-    for (int i = 0; i < ws.nl; ++i) {
-      const double e_from =
-          continuing ? ws.last_e[i] : detail::linkDisplacement(lever, i, from, ws.cache_q);
-      ws.e_to[i] = detail::linkDisplacement(lever, i, to, ws.cache_q);
-      worst = std::min(worst, ws.cache[i] - std::max(e_from, ws.e_to[i]));
+    if (!continuing) detail::linkDisplacements(lever, from, ws.cache_q, ws.e_from, ws.links);
+    detail::linkDisplacements(lever, to, ws.cache_q, ws.e_to, ws.links);
+    const Eigen::VectorXd& e_from = continuing ? ws.last_e : ws.e_from;
+    for (int i = 0; i < ws.links; ++i) {
+      worst = std::min(worst, ws.cache[i] - std::max(e_from[i], ws.e_to[i]));
       at_to = std::min(at_to, ws.cache[i] - ws.e_to[i]);
+    }
+    double self_to = 0.0;
+    if (ws.nl > ws.links) {
+      double self_from = continuing ? ws.last_self_e : 0.0;
+      for (int j = 0; j < ws.n; ++j) {
+        self_to += ws.self_lever[j] * std::abs(to[j] - ws.cache_q[j]);
+        if (!continuing) self_from += ws.self_lever[j] * std::abs(from[j] - ws.cache_q[j]);
+      }
+      worst = std::min(worst, ws.self_min - std::max(self_from, self_to));
+      at_to = std::min(at_to, ws.self_min - self_to);
     }
     if (worst > margin) {
       ++ws.counters.certified;
       st.endFree(to);
       ws.last_to = to;
-      ws.last_e = ws.e_to;
+      ws.last_e.head(ws.links) = ws.e_to.head(ws.links);
+      ws.last_self_e = self_to;
       ws.have_last = true;
       if (at_to >= options_.exact_band) {
         info.clearance = at_to;
       } else {
-        double bmax = 0.0;
-        for (int i = 0; i < ws.nl; ++i)
-          bmax = std::max(bmax, detail::linkDisplacement(lever, i, to, from));
+        detail::linkDisplacements(lever, to, from, ws.disp);
+        const double bmax = ws.nl ? ws.disp.maxCoeff() : 0.0;
         info.clearance = st.refresh(to, st.horizon(bmax), true);
       }
       return 1.0;
     }
   }
 
+  detail::linkDisplacements(lever, to, from, ws.disp);
   double bmax = 0.0;
-  for (int i = 0; i < ws.nl; ++i) {
-    ws.disp[i] = detail::linkDisplacement(lever, i, to, from);
-    bmax = std::max(bmax, ws.disp[i]);
-  }
+  for (int i = 0; i < ws.nl; ++i) bmax = std::max(bmax, ws.disp[i]);
 
   if (options_.mode != ContactMode::kBlock) {
     // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an

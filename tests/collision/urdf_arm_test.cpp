@@ -14,7 +14,12 @@
 #include <random>
 #include <set>
 
+#include "imitate/collision/scene.hpp"
+#include "imitate/collision/scene_contact.hpp"
+#include "imitate/core/default_model.hpp"
 #include "imitate/core/error.hpp"
+#include "imitate/core/problem.hpp"
+#include "imitate/core/random.hpp"
 
 namespace imitate {
 namespace {
@@ -533,6 +538,45 @@ const std::string kFixed = R"(type="fixed"><origin xyz="0 0 0.1"/>)";
 UrdfArm parse(const std::string& urdf, const std::string& name, const std::string& srdf = "",
               const UrdfArmOptions& options = {}) {
   return parseUrdfArm(urdf, name, srdf, srdf.empty() ? "" : "test.srdf", options);
+}
+
+// The paper scene with the URDF HOAP-3 in place of the built-in arm: every rollout (the learned
+// model's, and noisy ones from all 23 starts, with the FCL contact model blocking) is the same,
+// bit for bit.
+TEST(UrdfArmTest, Hoap3UrdfGivesIdenticalRollouts) {
+  const Scene builtin = Scene::paperDefault();
+  Scene urdf = builtin;
+  UrdfArm loaded = loadUrdfArm(kHoap3Urdf, "");
+  urdf.arm = loaded.arm;
+  urdf.geometry = loaded.geometry;
+  const VelocityModel model = learnDefaultModel(builtin.arm, builtin.task);
+  EXPECT_EQ(velocityModelToJson(learnDefaultModel(urdf.arm, urdf.task)),
+            velocityModelToJson(model));
+  auto problemOn = [&](const Scene& s, int start) {
+    auto world = std::make_shared<const CollisionWorld>(s);
+    return std::make_unique<Problem>(std::make_shared<const ArmModel>(s.arm), model,
+                                     ProblemOptions{}, s.task.startPostures(s.arm)[start],
+                                     s.task.goalPosture(s.arm),
+                                     std::make_shared<SceneContactModel>(world));
+  };
+  Rng rng(17);
+  for (int start = 0; start < builtin.task.startCount(); ++start) {
+    const auto a = problemOn(builtin, start), b = problemOn(urdf, start);
+    auto wa = a->makeWorkspace();
+    auto wb = b->makeWorkspace();
+    Eigen::MatrixXd noise(a->dim(), a->steps());
+    for (int i = 0; i < noise.size(); ++i) noise.data()[i] = 0.05 * rng.normal();
+    for (const bool noisy : {false, true}) {
+      const Rollout& ra = noisy ? a->evaluate(a->initialParameters(), noise, *wa)
+                                : a->evaluate(a->initialParameters(), *wa);
+      const Rollout& rb = noisy ? b->evaluate(b->initialParameters(), noise, *wb)
+                                : b->evaluate(b->initialParameters(), *wb);
+      EXPECT_TRUE(ra.traj.q == rb.traj.q) << "start " << start + 1;
+      EXPECT_EQ(ra.reward.total, rb.reward.total) << "start " << start + 1;
+      EXPECT_EQ(ra.collided, rb.collided);
+      EXPECT_EQ(ra.min_clearance, rb.min_clearance);
+    }
+  }
 }
 
 TEST(UrdfArmTest, TheTwoJointFixtureLoads) {
