@@ -9,11 +9,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
 #include <set>
 
+#include "imitate/collision/collision_world.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/collision/scene_contact.hpp"
 #include "imitate/core/default_model.hpp"
@@ -770,6 +772,63 @@ TEST(UrdfArmTest, LoadNamesAMissingFile) {
               HasSubstr("/nonexistent/arm.urdf"));
   EXPECT_THAT(inputError([] { loadUrdfArm(kHoap3Urdf, "/nonexistent/arm.srdf"); }),
               HasSubstr("/nonexistent/arm.srdf"));
+}
+
+}  // namespace
+}  // namespace imitate
+
+namespace imitate {
+namespace {
+
+// Self-collision on the Panda: its SRDF default posture is free, a posture folded onto itself
+// collides, and a pair the SRDF disables (panda_link5 / panda_link7, "Default": they overlap
+// at the default posture) is ignored.
+TEST(UrdfArmSelfCollisionTest, PandaDefaultIsFreeFoldedCollidesDisabledPairsIgnored) {
+  const UrdfArm panda = pandaArm();
+  const CollisionWorld world(panda.arm, panda.geometry, {});
+  auto ws = world.makeWorkspace();
+  const Eigen::VectorXd home = panda.postures.at("default");
+  EXPECT_FALSE(world.collides(home, ws));
+  EXPECT_GT(world.distance(home, ws).self_distance, 0.0);
+  // Shoulder back, elbow fully bent, wrist turned back toward the shoulder.
+  const Eigen::VectorXd folded =
+      (Eigen::VectorXd(7) << 0.0, 1.2, 0.0, -3.0, 0.0, 3.7, 0.0).finished();
+  EXPECT_TRUE(world.collides(folded, ws));
+  const DistanceResult d = world.distance(folded, ws);
+  EXPECT_LT(d.self_distance, 0.0);
+  EXPECT_EQ(d.distance, std::numeric_limits<double>::infinity());  // no obstacles at all
+  // Every shape pair of link5 and link7, which the SRDF disables, added back by hand.
+  ArmGeometry all = panda.geometry;
+  std::vector<int> link5, link7;
+  for (size_t i = 0; i < all.links.size(); ++i) {
+    if (all.links[i].linkName() == "panda_link5") link5.push_back(static_cast<int>(i));
+    if (all.links[i].linkName() == "panda_link7") link7.push_back(static_cast<int>(i));
+  }
+  ASSERT_EQ(link5.size(), 2u);
+  ASSERT_EQ(link7.size(), 2u);
+  for (const auto& [i, j] : panda.geometry.self_pairs) {
+    const bool disabled =
+        (std::count(link5.begin(), link5.end(), i) && std::count(link7.begin(), link7.end(), j)) ||
+        (std::count(link7.begin(), link7.end(), i) && std::count(link5.begin(), link5.end(), j));
+    EXPECT_FALSE(disabled) << all.links[i].name << " / " << all.links[j].name;
+  }
+  for (int i : link5)
+    for (int j : link7) all.self_pairs.emplace_back(std::min(i, j), std::max(i, j));
+  const CollisionWorld unfiltered(panda.arm, all, {});
+  auto wu = unfiltered.makeWorkspace();
+  // Bending the wrist (joint 6) from the default posture, link7 meets link5 somewhere: there the
+  // unfiltered world collides and the SRDF-filtered one does not.
+  int found = 0;
+  for (double q6 = -0.0175; q6 <= 3.7525; q6 += 0.05) {
+    Eigen::VectorXd q = home;
+    q[5] = q6;
+    if (unfiltered.collides(q, wu) && !world.collides(q, ws)) {
+      ++found;
+      EXPECT_LT(unfiltered.distance(q, wu).self_distance, 0.0);
+      EXPECT_GT(world.distance(q, ws).self_distance, 0.0);
+    }
+  }
+  EXPECT_GT(found, 0);
 }
 
 }  // namespace
