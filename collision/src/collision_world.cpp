@@ -55,6 +55,7 @@ struct CollisionWorld::Impl {
     double inflate = 0.0;    // radius added to the FCL shape's distances (capsule links)
     bool sphere = false;     // a sphere (about la)
     bool general = false;    // a box or cylinder: FCL decides, the capsule only bounds it
+    bool cylinder = false;   // a cylinder (general)
     std::string name;
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
   };
@@ -73,6 +74,8 @@ struct CollisionWorld::Impl {
     double radius = 0.0;        // sphere / capsule radius
     double bound_radius = 0.0;  // bounding sphere about center
     std::unique_ptr<fcl::CollisionObjectd> object;
+    // A capsule's core segment (radius 0), which boxes and cylinders are measured against.
+    std::unique_ptr<fcl::CollisionObjectd> core;
   };
 
   ArmModel arm;
@@ -223,6 +226,7 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
     l.boundingCapsule(link.la, link.lb, link.radius);
     if (!l.isRound()) {
       link.general = true;
+      link.cylinder = l.type == LinkShapeType::kCylinder;
       link.geometry = makeLinkShape(l);
       impl->links.push_back(std::move(link));
       continue;
@@ -289,6 +293,12 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
     d.object = std::make_unique<fcl::CollisionObjectd>(makeShape(o));
     d.object->setTransform(pose.linear(), pose.translation());
     d.object->computeAABB();
+    if (o.type == ShapeType::kCapsule) {
+      d.core =
+          std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Capsuled>(0.0, o.length));
+      d.core->setTransform(pose.linear(), pose.translation());
+      d.core->computeAABB();
+    }
     impl->obs.push_back(std::move(d));
   }
   for (int i = 0; i < nl; ++i) {
@@ -399,7 +409,12 @@ struct CollisionWorkspace::Impl {
   // unless `depth` is false, when it gives -inf.
   double pairDistance(int i, int j, bool depth, Eigen::Vector3d* p_link, Eigen::Vector3d* p_obs) {
     placeLink(i);
-    const fcl::CollisionObjectd* obstacle = world->obs[j].object.get();
+    // A box or cylinder against a capsule obstacle: against its core segment, the capsule's
+    // radius subtracted afterwards, as for capsule links (exact; libccd's EPA against the round
+    // capsule aborts on an assertion at some overlaps, and its GJK stops short).
+    const CollisionWorld::Impl::Obs& o = world->obs[j];
+    const bool core = world->links[i].general && o.core;
+    const fcl::CollisionObjectd* obstacle = core ? o.core.get() : o.object.get();
     ++narrow;
     dres.clear();
     fcl::distance(links[i].get(), obstacle, dreq, dres);
@@ -438,6 +453,12 @@ struct CollisionWorkspace::Impl {
       const double len = dir.norm();
       if (len > 0.0) pa += ((d >= 0.0 ? r : -r) / len) * dir;
       d -= r;
+    }
+    if (core) {  // the same from the obstacle's core segment to the capsule
+      const Eigen::Vector3d dir = pa - pb;
+      const double len = dir.norm();
+      if (len > 0.0) pb += ((d >= 0.0 ? o.radius : -o.radius) / len) * dir;
+      d -= o.radius;
     }
     if (p_link) *p_link = pa;
     if (p_obs) *p_obs = pb;
@@ -482,9 +503,19 @@ struct CollisionWorkspace::Impl {
     if (d < 0.0) {  // the FCL shapes overlap
       if (!depth) return -kInf;
       ++narrow;
-      dres.clear();
-      fcl::distance(links[i].get(), links[k].get(), dreq_signed, dres);
-      d = std::min(dres.min_distance, 0.0);
+      if (world->links[i].sphere || world->links[k].sphere ||
+          (world->links[i].cylinder && world->links[k].cylinder)) {
+        // As DepthMethod::kContact: FCL's analytic sphere intersections give the exact depth;
+        // two cylinders get libccd's MPR depth. (libccd's EPA aborts on an assertion at some
+        // overlaps of a sphere and a capsule's core segment, and of two cylinders.)
+        cres.clear();
+        fcl::collide(links[i].get(), links[k].get(), creq_contact, cres);
+        d = cres.numContacts() > 0 ? -cres.getContact(0).penetration_depth : 0.0;
+      } else {
+        dres.clear();
+        fcl::distance(links[i].get(), links[k].get(), dreq_signed, dres);
+        d = std::min(dres.min_distance, 0.0);
+      }
     }
     return d - inflate;
   }

@@ -11,6 +11,8 @@ imitate_add_test(collision_world_test SOURCES collision_world_test.cpp
 imitate_add_test(collision_scene_contact_test SOURCES scene_contact_test.cpp
   LIBS imitate::collision imitate_test_support Threads::Threads)
 target_link_libraries(collision_world_test PRIVATE Threads::Threads)
+imitate_add_test(collision_self_collision_test SOURCES self_collision_test.cpp
+  LIBS imitate::collision)
 imitate_add_test(collision_problem_allocation_test SOURCES problem_allocation_test.cpp
   LIBS imitate::collision imitate_test_support)
 target_link_libraries(collision_world_test PRIVATE imitate_alloc_counter)

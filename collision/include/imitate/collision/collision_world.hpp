@@ -8,10 +8,13 @@
 // Narrow phase: FCL. A sphere link is an fcl::Sphered; a capsule link goes to FCL as its core
 // segment (an fcl::Capsuled of radius 0, centred on its origin along local z, placed from the
 // link's two end points) and its radius is subtracted afterwards, which is exact for signed
-// distances. GJK/EPA then work on polytopes and converge exactly, where GJK against a round
-// capsule stops up to 1e-4 m short (measured). Penetration depths come from FCL's analytic
-// sphere intersections, its capsule-capsule distance, or libccd's EPA (signed distance on):
-// the GST_INDEP solver aborts on penetrating shapes, so it is never used.
+// distances; a box or cylinder link meets a capsule obstacle's core segment in the same way.
+// GJK/EPA then work on polytopes and converge exactly, where GJK against a round capsule stops
+// up to 1e-4 m short (measured), and libccd's EPA aborts on an assertion at some overlaps of
+// round shapes. Penetration depths come from FCL's analytic sphere intersections, its
+// capsule-capsule distance, libccd's EPA (signed distance on: the GST_INDEP solver aborts on
+// penetrating shapes, so it is never used), or, for two cylinders, libccd's MPR (FCL's contact
+// query).
 //
 // Culling: before any FCL call, every link-obstacle pair gets a cheap lower bound on its signed
 // distance (the link segment's box in the obstacle's frame, bounding spheres, and exact
@@ -137,13 +140,16 @@ class CollisionWorld {
   /// Name of clearance entry k: the link's, or "first|second" for a self pair.
   const std::string& clearanceName(int k) const;
   /// clearanceCount() x n matrix. Link rows: entry (i, j) bounds the distance of every point of
-  /// link i from joint j's axis [m] (1 for a prismatic joint j; 0 when joint j does not move
-  /// link i), so a joint-space straight move dq moves every point of link i by at most
-  /// sum_j L(i, j) |dq_j|. A self pair's row is the sum of its two links' rows: a bound on how
-  /// much their distance can change.
+  /// link i's core (a sphere's centre, a capsule's segment, all of a box or cylinder) from joint
+  /// j's axis [m] (1 for a prismatic joint j; 0 when joint j does not move link i), so a
+  /// joint-space straight move dq moves every such point by at most sum_j L(i, j) |dq_j|, and
+  /// link i's signed distances change by at most as much (a round link's are its core's minus
+  /// its radius; its surface points may move further). A self pair's row is the sum of its two
+  /// links' rows: a bound on how much their distance can change.
   const Eigen::MatrixXd& leverArms() const;
-  /// Upper bound on the displacement of any arm point for the joint-space straight move from
-  /// `from` to `to` (dim n, rad): max over the link rows i of sum_j L(i, j) |to_j - from_j| [m].
+  /// Upper bound on the displacement of any arm point (of a link's core, see leverArms) for the
+  /// joint-space straight move from `from` to `to` (dim n, rad): max over the link rows i of
+  /// sum_j L(i, j) |to_j - from_j| [m].
   double displacementBound(const Eigen::Ref<const Eigen::VectorXd>& from,
                            const Eigen::Ref<const Eigen::VectorXd>& to) const;
 
