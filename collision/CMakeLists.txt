@@ -36,7 +36,8 @@ target_include_directories(imitate_collision PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 
 # The built-in scenes' YAML, compiled into the library (Scene::builtin).
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
-             ${CMAKE_CURRENT_SOURCE_DIR}/scenes/panda.yaml)
+             ${CMAKE_CURRENT_SOURCE_DIR}/scenes/paper.yaml ${CMAKE_CURRENT_SOURCE_DIR}/scenes/panda.yaml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/paper.yaml IMITATE_PAPER_SCENE_YAML)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/scenes/panda.yaml IMITATE_PANDA_SCENE_YAML)
 configure_file(src/scenes_builtin.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/scenes_builtin.hpp
                @ONLY)

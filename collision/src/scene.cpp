@@ -59,6 +59,12 @@ Scene Scene::builtin(const std::string& name) {
 
 std::vector<std::string> Scene::builtinNames() { return {"paper", "panda"}; }
 
+std::string Scene::builtinYaml(const std::string& name) {
+  if (name == "paper") return detail::kPaperSceneYaml;
+  if (name == "panda") return detail::kPandaSceneYaml;
+  throw InputError("unknown built-in scene '" + name + "' (valid: paper, panda)");
+}
+
 Obstacle Scene::boxObstacle() const {
   const Eigen::Vector3d half = 0.5 * task.box_size;
   const double bottom = task.box_center.z() - half.z();

@@ -16,13 +16,18 @@ budget: {trials: 10000, rollouts: 0, wall_time_s: 0}
 seed: 1
 methods:
   - ds-only
-  - nac
+  # The Panda model's GMR spread is about 4x smaller than HOAP-3's (0.026 against 0.098 rad/s
+  # RMS), so the default exploration (5 x that spread) makes eNAC's natural-gradient steps ~14x
+  # smaller; 15 restores HOAP-3's absolute noise (204/204 runs within 2,000 trials, max 591).
+  - {name: nac, options: {exploration: 15}}
   - nac-no-ds
   - nlopt:LN_COBYLA
   - nlopt:LN_SBPLX
   - nlopt:GN_CRS2_LM
   - ipopt
-  - ompl:RRTConnect:projected
+  # About 9% of the Panda's projected plans survive the DS rollout (the projection ignores the DS
+  # blend, and the fingers end 4 mm above the box): more independent attempts (each one trial).
+  - {name: ompl:RRTConnect:projected, options: {attempts: 200}}
   - ompl+nac
   - pibb
   - power

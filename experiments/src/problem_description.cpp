@@ -1,4 +1,5 @@
 // The self-contained problem file of `imitate problem` / `imitate evaluate --problem`.
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -48,7 +49,13 @@ json content(const ProblemSetup& setup, const ResolvedProblem& rp) {
   c["use_arm"] = setup.use_arm;
   if (setup.use_arm) {
     std::string yaml = setup.scene_yaml;
-    if (yaml.empty() && !setup.scene_path.empty()) yaml = readText(setup.scene_path, "scene file");
+    if (yaml.empty() && !setup.scene_path.empty()) {
+      const auto names = Scene::builtinNames();
+      const bool builtin = std::find(names.begin(), names.end(), setup.scene_path) != names.end() &&
+                           !std::ifstream(setup.scene_path);
+      yaml =
+          builtin ? Scene::builtinYaml(setup.scene_path) : readText(setup.scene_path, "scene file");
+    }
     c["scene_yaml"] = yaml.empty() ? json(nullptr) : json(yaml);
   }
   c["model"] = json::parse(velocityModelToJson(p.model()));

@@ -31,6 +31,12 @@ TEST(PandaScene, IsTheUrdfArmWithSelfCollisionOnATable) {
   const Scene f = loadScene(IMITATE_SOURCE_DIR "/collision/scenes/panda.yaml");
   EXPECT_EQ(f.allObstacles().size(), s.allObstacles().size());
   EXPECT_EQ(f.task.goalPosture(f.arm), s.task.goalPosture(s.arm));
+  // The text problem.json embeds for a built-in scene parses back to the same scene.
+  const Scene t = parseScene(Scene::builtinYaml("panda"), "embedded");
+  EXPECT_EQ(t.task.goalPosture(t.arm), s.task.goalPosture(s.arm));
+  const Scene paper = parseScene(Scene::builtinYaml("paper"), "embedded");
+  EXPECT_EQ(paper.task.goalPosture(paper.arm),
+            Scene::paperDefault().task.goalPosture(Scene::paperDefault().arm));
 }
 
 // As in the paper's Fig. 4: the learned movement alone fails from the lower starts (1-16: the
@@ -75,16 +81,14 @@ TEST(PandaProtocol, TheQuickSpecRunsEveryDefaultMethod) {
   for (const auto& [m, n] : cells) EXPECT_EQ(n, 8) << m;  // 4 starts x 2 runs
   // The DS alone keeps its pattern on the quick starts 1, 9, 16, 20.
   EXPECT_EQ(successes["ds-only"], (std::map<int, int>{{1, 0}, {9, 0}, {16, 0}, {20, 2}}));
-  // These solve every cell within the quick budget (2,000 trials).
-  for (const char* m : {"nlopt:LN_COBYLA", "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM", "ipopt",
-                        "ompl+nac", "pibb", "power", "cmaes", "xnes"}) {
+  // Every adapting method solves every cell within the quick budget (2,000 trials); only the
+  // ablation without the DS (nac-no-ds, which fails on HOAP-3 too) does not.
+  for (const auto& [m, by_start] : successes) {
+    if (m == "ds-only" || m == "nac-no-ds") continue;
     int total = 0;
-    for (const auto& [start, k] : successes[m]) total += k;
+    for (const auto& [start, k] : by_start) total += k;
     EXPECT_EQ(total, 8) << m;
   }
-  // eNAC solves the starts just below and above the plate's edge.
-  EXPECT_EQ(successes["nac"][16], 2);
-  EXPECT_EQ(successes["nac"][20], 2);
   fs::remove_all(dir);
 }
 

@@ -75,6 +75,8 @@ struct Scene {
   static Scene builtin(const std::string& name);
   /// The names builtin() knows.
   static std::vector<std::string> builtinNames();
+  /// A built-in scene's YAML text (collision/scenes/<name>.yaml; parsing it gives builtin(name)).
+  static std::string builtinYaml(const std::string& name);
 
   /// The task box as an obstacle named "box", its top lowered to clear the hand at the target.
   /// Throws InputError when the target is too low above the box's bottom for that.
