@@ -83,8 +83,16 @@ TEST(PandaProtocol, TheQuickSpecRunsEveryDefaultMethod) {
   EXPECT_EQ(successes["ds-only"], (std::map<int, int>{{1, 0}, {9, 0}, {16, 0}, {20, 2}}));
   // Every adapting method solves every cell within the quick budget (2,000 trials); only the
   // ablation without the DS (nac-no-ds, which fails on HOAP-3 too) does not.
+  // The OMPL planners stop at a wall-time cap per attempt (planning_time, simplify_time): under
+  // a sanitizer, ~10x slower, their outcome depends on the machine, so there they only run.
+#if defined(__SANITIZE_ADDRESS__)
+  const bool timed_ok = false;
+#else
+  const bool timed_ok = true;
+#endif
   for (const auto& [m, by_start] : successes) {
     if (m == "ds-only" || m == "nac-no-ds") continue;
+    if (!timed_ok && m.find("ompl") != std::string::npos) continue;
     int total = 0;
     for (const auto& [start, k] : by_start) total += k;
     EXPECT_EQ(total, 8) << m;
