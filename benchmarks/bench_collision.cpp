@@ -170,6 +170,18 @@ BENCHMARK(BM_ContactStep)
     ->Args({2, static_cast<int>(ContactMode::kGhost)})
     ->ArgNames({"obstacles", "mode"});
 
+// 64 exploration-noise matrices (dim x steps, std 0.05) for problem p, from `seed`.
+std::vector<Eigen::MatrixXd> explorationNoise(const Problem& p, std::uint64_t seed) {
+  Rng rng(seed);
+  std::vector<Eigen::MatrixXd> noise;
+  for (int r = 0; r < 64; ++r) {
+    Eigen::MatrixXd e(p.dim(), p.steps());
+    for (int i = 0; i < e.size(); ++i) e.data()[i] = 0.05 * rng.normal();
+    noise.push_back(e);
+  }
+  return noise;
+}
+
 // Whole rollouts of the paper problem (learned default model, start `start`), the policy's
 // exploration drawn afresh for each of 64 pre-drawn rollouts, with or without the contact model.
 struct RolloutFixture {
@@ -191,13 +203,7 @@ void BM_Rollout(benchmark::State& state) {
   const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{},
                   f.task.startPostures(f.arm)[start], f.task.goalPosture(f.arm), contact);
   auto ws = p.makeWorkspace();
-  Rng rng(3);
-  std::vector<Eigen::MatrixXd> noise;
-  for (int r = 0; r < 64; ++r) {
-    Eigen::MatrixXd e(p.dim(), p.steps());
-    for (int i = 0; i < e.size(); ++i) e.data()[i] = 0.05 * rng.normal();
-    noise.push_back(e);
-  }
+  const std::vector<Eigen::MatrixXd> noise = explorationNoise(p, 3);
   size_t r = 0;
   long contacts = 0;
   for (auto _ : state) {
@@ -237,13 +243,7 @@ void BM_RolloutAllStarts(benchmark::State& state) {
                                                  contact));
     workspaces.push_back(problems.back()->makeWorkspace());
   }
-  Rng rng(4);
-  std::vector<Eigen::MatrixXd> noise;
-  for (int r = 0; r < 64; ++r) {
-    Eigen::MatrixXd e(problems[0]->dim(), problems[0]->steps());
-    for (int i = 0; i < e.size(); ++i) e.data()[i] = 0.05 * rng.normal();
-    noise.push_back(e);
-  }
+  const std::vector<Eigen::MatrixXd> noise = explorationNoise(*problems[0], 4);
   size_t r = 0;
   long contacts = 0;
   for (auto _ : state) {
@@ -312,13 +312,7 @@ void BM_PandaRollout(benchmark::State& state) {
                   f.scene.task.startPostures(f.scene.arm)[start],
                   f.scene.task.goalPosture(f.scene.arm), contact);
   auto ws = p.makeWorkspace();
-  Rng rng(5);
-  std::vector<Eigen::MatrixXd> noise;
-  for (int r = 0; r < 64; ++r) {
-    Eigen::MatrixXd e(p.dim(), p.steps());
-    for (int i = 0; i < e.size(); ++i) e.data()[i] = 0.05 * rng.normal();
-    noise.push_back(e);
-  }
+  const std::vector<Eigen::MatrixXd> noise = explorationNoise(p, 5);
   size_t r = 0;
   long contacts = 0;
   for (auto _ : state) {

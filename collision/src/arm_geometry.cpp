@@ -4,6 +4,7 @@
 #include <cmath>
 #include <set>
 
+#include "geometry_bounds.hpp"
 #include "imitate/core/error.hpp"
 
 namespace imitate {
@@ -127,23 +128,13 @@ int ArmGeometry::find(const std::string& name) const {
   return -1;
 }
 
-namespace {
-double segmentPointDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                            const Eigen::Vector3d& p) {
-  const Eigen::Vector3d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
-}  // namespace
-
 double ArmGeometry::handRadius(const ArmModel& arm) const {
   const int last = arm.dof() - 1;
   const Eigen::Vector3d hand = arm.handOffset();
   double r = 0.0;
   for (const auto& l : links) {
     if (l.body != last || !l.isRound()) continue;
-    if (segmentPointDistance(l.a, l.b, hand) <= l.radius + 1e-12) r = std::max(r, l.radius);
+    if (detail::segmentPointDistance(l.a, l.b, hand) <= l.radius + 1e-12) r = std::max(r, l.radius);
   }
   return r;
 }

@@ -100,24 +100,11 @@ struct CollisionWorld::Impl {
   // a capsule against a box it is the larger of the gap between the segment's bounding box in
   // the obstacle frame and the box (valid while positive) and the signed distance to the box's
   // bounding sphere (valid always: a superset is at least as close and at least as deep).
+  // A box or cylinder link is bounded through its bounding capsule (a, b, radius), which
+  // contains it, so the capsule's bound is the shape's too.
   double cheapBound(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     const Obs& o = obs[j];
     const double r = links[i].radius;
-    if (links[i].general) {
-      // Through the bounding capsule: its distance is a lower bound of the shape's.
-      switch (o.type) {
-        case ShapeType::kSphere:
-          return detail::segmentPointDistance(a, b, o.center) - r - o.radius;
-        case ShapeType::kCapsule:
-          return detail::segmentSegmentDistance(a, b, o.c1, o.c2) - r - o.radius;
-        case ShapeType::kBox: {
-          const Eigen::Vector3d la = o.rot_t * (a - o.center), lb = o.rot_t * (b - o.center);
-          const double seg = detail::segmentBoxDistance(la, lb, o.half);
-          const double ball = detail::segmentPointDistance(a, b, o.center) - r - o.bound_radius;
-          return seg > 0.0 ? std::max(seg - r, ball) : ball;
-        }
-      }
-    }
     switch (o.type) {
       case ShapeType::kSphere:
         return detail::segmentPointDistance(a, b, o.center) - r - o.radius;
@@ -149,7 +136,7 @@ struct CollisionWorld::Impl {
   // stays outside the box (and certain overlap when it enters).
   ClosedForm closedForm(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                         double cheap) const {
-    // (A general link's cheap bound is already its bounding capsule's exact distance.)
+    // (A general link's cheap bound is only its bounding capsule's: never exact here.)
     const Obs& o = obs[j];
     if (links[i].general) return {cheap, false, false};
     if (o.type != ShapeType::kBox || links[i].sphere) return {cheap, true, cheap < 0.0};
