@@ -353,7 +353,9 @@ Summary NloptMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
   if (std::isfinite(options_.stopval)) nlopt_set_stopval(opt.get(), options_.stopval);
   // A safety net only: the objective enforces the budget exactly before every rollout.
   nlopt_set_maxeval(opt.get(), static_cast<int>(std::min<long>(budget.max_trials, INT_MAX)));
-  if (budget.max_wall_time_s > 0.0) nlopt_set_maxtime(opt.get(), budget.max_wall_time_s);
+  // No nlopt_set_maxtime: NLopt's clock is not the TrialBook's, and two clocks can disagree
+  // by a fraction of a millisecond (a run stopped "at the cap" with wall_time_s just under
+  // it). The objective checks the book's one clock before every rollout instead.
   if (options_.population > 0)
     nlopt_set_population(opt.get(), static_cast<unsigned>(options_.population));
   const bool uses_local = nloptAlgorithmUsesLocal(options_.algorithm);
