@@ -12,6 +12,7 @@ packages=(
   libopenmpi-dev openmpi-bin gnuplot-nox libpagmo-dev
   clang-format
   liburdfdom-dev libtinyxml2-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
 )
 
 missing=()

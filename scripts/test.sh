@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, builds the release preset, runs the whole
-# test suite, then installs the package and builds a consumer project against it.
+# test suite (C++ and Python), then installs the package, builds a consumer project against it
+# and imports the installed Python module.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -10,3 +11,10 @@ cmake -S examples/consumer -B build/consumer -DCMAKE_PREFIX_PATH="$PWD/build/ins
 cmake --build build/consumer -j2
 ./build/consumer/consumer
 echo "consumer project: built and ran against the installed package"
+python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/release/CMakeCache.txt)
+site=$(sed -n 's/^IMITATE_PYTHON_INSTALL_DIR:[A-Z]*=//p' build/release/CMakeCache.txt)
+if [ -n "$python" ] && [ -n "$site" ]; then
+  root=$PWD
+  (cd / && PYTHONPATH="$root/build/install/$site" "$python" -c \
+    'import imitate; p = imitate.Problem(start=1); r = p.evaluate(p.initial_parameters); print("installed python module", imitate.__version__, "from", imitate.__file__, "reward", r.reward)')
+fi

@@ -11,7 +11,7 @@ namespace imitate {
 namespace {
 std::shared_ptr<const Scene> sceneFor(const ProblemSetup& s) {
   if (!s.scene_yaml.empty())
-    return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene"));
+    return std::make_shared<const Scene>(parseScene(s.scene_yaml, "embedded scene", s.scene_dir));
   return resolveScene(s.scene_path);
 }
 ContactMode contactMode(ContactChoice c) {

@@ -22,6 +22,7 @@ struct ProblemSetup {
   std::string scene_path;  ///< YAML scene; empty: the built-in default (the paper's setting)
   std::string model_path;  ///< JSON model; empty: learned from the default demonstrations
   std::string scene_yaml;  ///< scene text, used instead of scene_path when not empty
+  std::string scene_dir;   ///< where relative paths in scene_yaml (URDF, SRDF) resolve; "": cwd
   std::string model_json;  ///< model text, used instead of model_path when not empty
   DefaultModelOptions default_model;  ///< how the default model is learned
   /// Demonstrations CSV to learn the model from (with default_model.fit and .align) instead of

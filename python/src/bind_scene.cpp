@@ -1,0 +1,120 @@
+// Scenes (YAML files, text or built-in names), posture checks and synthetic demonstrations.
+#include <pybind11/stl.h>
+
+#include <filesystem>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "imitate/core/synthetic_demonstrator.hpp"
+#include "imitate/experiments/problem_setup.hpp"
+
+namespace imitate::py_bind {
+
+namespace {
+
+py::array_t<double> postures(const std::vector<Eigen::VectorXd>& qs, int n) {
+  py::array_t<double> a({static_cast<long>(qs.size()), static_cast<long>(n)});
+  for (size_t i = 0; i < qs.size(); ++i)
+    for (int j = 0; j < n; ++j) a.mutable_data()[i * n + j] = qs[i][j];
+  return a;
+}
+
+py::object jsonLoads(const std::string& text) {
+  return py::module_::import("json").attr("loads")(text);
+}
+
+}  // namespace
+
+void bindScene(py::module_& m) {
+  py::class_<PyScene>(m, "Scene",
+                      "A scene: the arm, the task (box, target, starts) and the obstacles. "
+                      "Immutable. Make one with Scene.load, Scene.from_yaml, Scene.from_dict or "
+                      "Scene.builtin.")
+      .def_static(
+          "load",
+          [](const std::string& path) {
+            requireFile(path, "scene file");
+            return PyScene{resolveScene(path), path, ""};
+          },
+          py::arg("path"), "Reads and validates a scene YAML file.")
+      .def_static(
+          "builtin",
+          [](const std::string& name) {
+            return PyScene{std::make_shared<const Scene>(Scene::builtin(name)), name, ""};
+          },
+          py::arg("name") = "paper", "A built-in scene: 'paper' (HOAP-3) or 'panda'.")
+      .def_static("builtin_names", &Scene::builtinNames)
+      .def_static(
+          "from_yaml",
+          [](const std::string& text, const std::string& source, const std::string& base_dir) {
+            return PyScene{std::make_shared<const Scene>(parseScene(text, source, base_dir)), "",
+                           text};
+          },
+          py::arg("text"), py::arg("source") = "<string>", py::arg("base_dir") = "",
+          "Parses scene YAML; relative URDF/SRDF paths resolve against base_dir (default: the "
+          "working directory).")
+      .def_property_readonly("arm_name", [](const PyScene& s) { return s.scene->arm_name; })
+      .def_property_readonly(
+          "arm", [](const PyScene& s) { return std::make_shared<ArmModel>(s.scene->arm); })
+      .def_property_readonly(
+          "starts",
+          [](const PyScene& s) {
+            return postures(s.scene->task.startPostures(s.scene->arm), s.scene->arm.dof());
+          },
+          "(S, n): the start postures, lowest first (Problem's start=1 is row 0)")
+      .def_property_readonly(
+          "goal",
+          [](const PyScene& s) { return fromVector(s.scene->task.goalPosture(s.scene->arm)); },
+          "(n,): the goal posture (IK of the target)")
+      .def_property_readonly("target",
+                             [](const PyScene& s) { return fromVector(s.scene->task.target); })
+      .def_property_readonly("obstacle_names",
+                             [](const PyScene& s) {
+                               std::vector<std::string> names;
+                               for (const auto& o : s.scene->allObstacles())
+                                 names.push_back(o.name);
+                               return names;
+                             })
+      .def_property_readonly(
+          "source",
+          [](const PyScene& s) { return s.path.empty() ? std::string("<string>") : s.path; })
+      .def(
+          "to_dict", [](const PyScene& s) { return jsonLoads(sceneToJson(*s.scene)); },
+          "The resolved scene (obstacles, box, target, starts, goal, links) as a dict.")
+      .def(
+          "check",
+          [](const PyScene& s, py::handle q) {
+            const Eigen::VectorXd v = toVector(q, "q", s.scene->arm.dof());
+            return jsonLoads(postureReportJson(*s.scene, v));
+          },
+          py::arg("q"),
+          "The arm at posture q (n,) in the scene: collision (obstacles or self), the smallest "
+          "signed distance, the nearest link and obstacle, every shape in world coordinates.")
+      .def("__repr__", [](const PyScene& s) {
+        return "<imitate.Scene " + (s.path.empty() ? std::string("<string>") : s.path) + ": arm " +
+               s.scene->arm_name + ", " + std::to_string(s.scene->allObstacles().size()) +
+               " obstacles>";
+      });
+
+  m.def(
+      "synthetic_demos",
+      [](const PyScene* scene, int count, double duration, double sample_rate, std::uint64_t seed) {
+        const std::shared_ptr<const Scene> sc =
+            scene ? scene->scene : std::make_shared<const Scene>(Scene::paperDefault());
+        DemonstratorOptions o;
+        o.count = count;
+        o.duration = duration;
+        o.sample_rate = sample_rate;
+        std::string why;
+        if (!o.isValid(&why)) throw py::value_error(why);
+        py::gil_scoped_release release;
+        return synthesizeDemonstrations(sc->arm, sc->task, o, seed);
+      },
+      py::arg("scene") = nullptr, py::arg("count") = DemonstratorOptions{}.count,
+      py::arg("duration") = DemonstratorOptions{}.duration,
+      py::arg("sample_rate") = DemonstratorOptions{}.sample_rate, py::arg("seed") = 1,
+      "The synthetic demonstrator's reaching movements in the scene (default: the paper's), as "
+      "the default model is learned from: Demonstrations of joint postures.");
+}
+
+}  // namespace imitate::py_bind
