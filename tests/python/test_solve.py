@@ -82,3 +82,23 @@ def test_bad_method_names_and_options_raise(paper_problem):
         imitate.solve(paper_problem, "nac", budget=0)
     with pytest.raises(TypeError):
         imitate.solve(paper_problem, "nac", options={"exploration": None})
+
+
+def test_ctrl_c_cancels_a_long_solve_and_batch(paper_problem):
+    import _thread
+    import threading
+    import time
+
+    for work in (lambda: imitate.solve(paper_problem, "nac", budget=10**9, seed=1,
+                                       stop_at_success=False),
+                 lambda: paper_problem.evaluate_batch(
+                     np.tile(paper_problem.initial_parameters, (300_000, 1)), threads=2)):
+        timer = threading.Timer(0.3, _thread.interrupt_main)
+        timer.start()
+        t0 = time.perf_counter()
+        with pytest.raises(KeyboardInterrupt):
+            work()
+        timer.join()
+        assert time.perf_counter() - t0 < 10.0
+    # The problem still works afterwards.
+    assert imitate.solve(paper_problem, "cmaes", budget=5, seed=1).trials == 5
