@@ -17,6 +17,7 @@ field), a missing file FileNotFoundError, a wrong type TypeError.
 """
 
 import json as _json
+import operator as _operator
 import os as _os
 
 from ._imitate import (  # noqa: F401
@@ -103,7 +104,10 @@ def run_experiment(spec=None, out=None, jobs=0, resume=False, quick=False, repor
         text, base = _json.dumps(spec), _os.getcwd()
     elif spec is not None:
         path = _os.fspath(spec)
-    return _imitate._run_experiment(path, text, base, _os.fspath(out), int(jobs), bool(resume),
+    jobs = _operator.index(jobs)  # an integer; TypeError for 2.5 or "2"
+    if not 0 <= jobs <= 1024:
+        raise ValueError("jobs: expected an integer in [0, 1024], got %d" % jobs)
+    return _imitate._run_experiment(path, text, base, _os.fspath(out), jobs, bool(resume),
                                     bool(quick), bool(report), bool(progress))
 
 

@@ -29,7 +29,9 @@ void bindExperiments(py::module_& m) {
         }
         if (quick) spec.makeQuick();
         if (out.empty()) throw py::value_error("out: expected a results directory");
-        if (jobs < 0) throw py::value_error("jobs: expected an integer >= 0");
+        if (jobs < 0 || jobs > 1024)
+          throw py::value_error("jobs: expected an integer in [0, 1024], got " +
+                                std::to_string(jobs));
         RunnerOptions o;
         o.out_dir = out;
         o.jobs = jobs;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <thread>
 
 #include "bindings.hpp"
@@ -94,8 +95,12 @@ PyProblem makeProblem(const py::object& scene, const py::object& model, const py
     throw py::type_error("model: expected an imitate.Model, a path or None");
   }
   if (py::isinstance<py::int_>(start) && !py::isinstance<py::bool_>(start)) {
-    s.start_index = start.cast<int>();
-    if (s.start_index < 1) throw py::value_error("start: a 1-based start index is >= 1");
+    int overflow = 0;
+    const long long index = PyLong_AsLongLongAndOverflow(start.ptr(), &overflow);
+    if (overflow != 0 || index < 1 || index > std::numeric_limits<int>::max())
+      throw py::value_error("start: a 1-based start index is an integer >= 1, got " +
+                            py::str(start).cast<std::string>());
+    s.start_index = static_cast<int>(index);
   } else if (!start.is_none()) {
     s.start = toVector(start, "start");
   }
@@ -313,7 +318,9 @@ void bindProblem(py::module_& m) {
               if (!std::isfinite(a.data()[i]))
                 throw py::value_error("X[" + std::to_string(i / P) + ", " + std::to_string(i % P) +
                                       "] is not finite");
-            if (threads < 0) throw py::value_error("threads: expected an integer >= 0");
+            if (threads < 0 || threads > 1024)
+              throw py::value_error("threads: expected an integer in [0, 1024], got " +
+                                    std::to_string(threads));
             int workers = threads > 0
                               ? threads
                               : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
