@@ -72,7 +72,11 @@ nlohmann::json toJson(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }
 
-void printJson(const nlohmann::json& j) { std::cout << j.dump() << std::endl; }
+void printJson(const nlohmann::json& j) {
+  // replace: a path given on the command line may hold bytes that are not UTF-8; the summary is
+  // still written (with U+FFFD for them) rather than the dump throwing.
+  std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << std::endl;
+}
 
 void addCommand(CLI::App& app, CLI::App* sub, std::function<void()> run) {
   (void)app;

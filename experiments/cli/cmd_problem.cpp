@@ -31,6 +31,68 @@ struct Job {
   std::string line;
 };
 
+// The length of the UTF-8 sequence that the lead byte `c` starts (0: it starts none), and the
+// range its second byte must lie in (RFC 3629: no overlong forms, no surrogates, <= U+10FFFF).
+size_t utf8SequenceLength(unsigned char c, unsigned& lo, unsigned& hi) {
+  lo = 0x80;
+  hi = 0xBF;
+  if (c < 0x80) return 1;
+  if (c >= 0xC2 && c <= 0xDF) return 2;
+  if (c == 0xE0) {
+    lo = 0xA0;
+    return 3;
+  }
+  if (c == 0xED) {
+    hi = 0x9F;
+    return 3;
+  }
+  if (c >= 0xE1 && c <= 0xEF) return 3;
+  if (c == 0xF0) {
+    lo = 0x90;
+    return 4;
+  }
+  if (c == 0xF4) {
+    hi = 0x8F;
+    return 4;
+  }
+  if (c >= 0xF1 && c <= 0xF3) return 4;
+  return 0;
+}
+
+// `text` with every byte that is not part of well-formed UTF-8 written as \xNN, so an error
+// message quoting a bad line is itself valid text.
+std::string printableUtf8(const std::string& text) {
+  static const char* kHex = "0123456789abcdef";
+  std::string out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    unsigned lo = 0, hi = 0;
+    const size_t len = utf8SequenceLength(c, lo, hi);
+    bool ok = len > 0 && i + len <= text.size();
+    for (size_t k = 1; ok && k < len; ++k) {
+      const auto b = static_cast<unsigned char>(text[i + k]);
+      ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
+    }
+    if (ok) {
+      out.append(text, i, len);
+      i += len;
+    } else {
+      out += "\\x";
+      out += kHex[c >> 4];
+      out += kHex[c & 0xF];
+      ++i;
+    }
+  }
+  return out;
+}
+
+// One answer as one line of text. The replace handler makes the dump total: no answer can end
+// the session (a path given on the command line may hold any bytes).
+std::string answerText(const nlohmann::json& answer) {
+  return answer.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 // One input line -> one output object. Never throws.
 nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::string& line,
                             long seq, const std::string& trajectory_dir) {
@@ -41,7 +103,7 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
       in = nlohmann::json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
       return {
-          {"id", nullptr}, {"line", seq}, {"error", std::string("malformed JSON: ") + e.what()}};
+          {"id", nullptr}, {"line", seq}, {"error", "malformed JSON: " + printableUtf8(e.what())}};
     }
     nlohmann::json params;
     if (in.is_array()) {
@@ -93,7 +155,7 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
     }
     return out;
   } catch (const std::exception& e) {
-    return {{"id", id}, {"line", seq}, {"error", e.what()}};
+    return {{"id", id}, {"line", seq}, {"error", printableUtf8(e.what())}};
   }
 }
 
@@ -107,7 +169,8 @@ void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_di
     while (std::getline(std::cin, line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       ++seq;
-      std::cout << evaluateLine(p, *ws, line, seq, trajectory_dir).dump() << '\n' << std::flush;
+      std::cout << answerText(evaluateLine(p, *ws, line, seq, trajectory_dir)) << '\n'
+                << std::flush;
     }
     return;
   }
@@ -130,7 +193,7 @@ void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_di
           job = std::move(queue.front());
           queue.pop_front();
         }
-        std::string answer = evaluateLine(p, *ws, job.line, job.seq, trajectory_dir).dump();
+        std::string answer = answerText(evaluateLine(p, *ws, job.line, job.seq, trajectory_dir));
         {
           std::lock_guard<std::mutex> lock(mu);
           done[job.seq] = std::move(answer);

@@ -133,6 +133,50 @@ TEST(ProblemIo, OrderEqualityUnderJobsAndErrorsDoNotStopTheStream) {
   EXPECT_NE(a[12]["error"].get<std::string>().find("expected 24"), std::string::npos) << a[12];
 }
 
+TEST(ProblemIo, ALineThatIsNotUtf8GetsAnErrorAnswerAndTheStreamGoesOn) {
+  // Bytes 0xff 0xfe can never occur in UTF-8. Inside a string value, inside the id, outside any
+  // string and after a valid two-byte character, each line must get an error object naming it
+  // (valid JSON text itself), and the line after them its answer, under one worker and several.
+  Fixture f("utf8");
+  const std::string bad = "\xff\xfe";
+  const std::string good = nlohmann::json({{"id", "ok"}, {"params", f.initial()}}).dump();
+  std::ofstream(f.dir / "in.jsonl", std::ios::binary)
+      << "{\"id\": 1, \"params\": [1, 2], \"note\": \"a" << bad << "b\"}\n"
+      << "{\"id\": \"x" << bad << "\", \"params\": [1, 2]}\n"
+      << "[0.1, " << bad << "]\n"
+      << "{\"id\": \"\u00e9" << bad << "\"}\n"  // valid UTF-8 (e acute) before the bad bytes
+      << good << "\n";
+  for (int jobs : {1, 3}) {
+    const fs::path out = f.dir / ("out" + std::to_string(jobs));
+    ASSERT_EQ(
+        sh(kBin + " evaluate --start-index 5 --jobs " + std::to_string(jobs) + " <" +
+           (f.dir / "in.jsonl").string() + " >" + out.string() + " 2>" + (f.dir / "err").string()),
+        0)
+        << "jobs " << jobs << ": " << slurp(f.dir / "err");
+    const auto a = lines(out);  // parse() throws on text that is not valid UTF-8 JSON
+    ASSERT_EQ(a.size(), 5u) << "jobs " << jobs;
+    for (int i = 0; i < 4; ++i) {
+      ASSERT_TRUE(a[i].contains("error")) << a[i];
+      EXPECT_EQ(a[i]["line"], i + 1) << a[i];
+      EXPECT_TRUE(a[i]["id"].is_null()) << a[i];  // the line did not parse: no id to echo
+      const std::string msg = a[i]["error"].get<std::string>();
+      EXPECT_NE(msg.find("malformed JSON"), std::string::npos) << msg;
+      // The bad byte is quoted as text, \xff; in a string the parser says why.
+      EXPECT_NE(msg.find("\\xff"), std::string::npos) << msg;
+      if (i != 2) {
+        EXPECT_NE(msg.find("UTF-8"), std::string::npos) << msg;
+      }
+      if (i == 3) {
+        EXPECT_NE(msg.find("\u00e9\\xff"), std::string::npos) << msg;  // the valid char kept
+      }
+    }
+    EXPECT_FALSE(a[4].contains("error")) << a[4];
+    EXPECT_EQ(a[4]["id"], "ok");
+    EXPECT_TRUE(a[4]["success"].is_boolean());
+    EXPECT_TRUE(a[4]["reward"].is_number());
+  }
+}
+
 TEST(ProblemIo, AskTellOverAPipeGetsEachAnswerBeforeTheNextQuestion) {
   // The answer to line 1 must arrive while stdin is still open: the writer holds the FIFO open
   // for 60 s after the first line, and we wait up to 30 s (slow under sanitizers) for the answer.
