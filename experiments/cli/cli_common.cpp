@@ -68,6 +68,30 @@ Eigen::VectorXd readTimesFile(const std::string& path) {
   return Eigen::Map<Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+CLI::Validator numberCheck(OptionKind kind, const OptionRange& range, const std::string& unit,
+                           double type_lo, double type_hi) {
+  const std::string what = option_text::expected(kind, range, unit, {});
+  auto check = [kind, range, unit, type_lo, type_hi, what](std::string& text) -> std::string {
+    const std::string given = text;
+    try {
+      if (kind == OptionKind::kInteger) {
+        const long v = option_text::parseInteger("", text, range, unit);
+        // The range holds; the flag's type must hold the value too (e.g. an int flag, 1e10).
+        if (static_cast<double>(v) < type_lo || static_cast<double>(v) > type_hi)
+          return "expected " + what + " that fits the flag, got '" + given + "'";
+        text = std::to_string(v);
+      } else {
+        text = option_text::formatReal(option_text::parseReal("", text, range, unit));
+      }
+    } catch (const InputError&) {
+      return "expected " + what + ", got '" + given + "'";
+    }
+    return std::string();
+  };
+  // The description shows in --help after the type: "INT:[1, inf)".
+  return CLI::Validator(check, range.text());
+}
+
 nlohmann::json toJson(const Eigen::VectorXd& v) {
   return std::vector<double>(v.data(), v.data() + v.size());
 }

@@ -4,10 +4,13 @@
 
 #include <CLI/CLI.hpp>
 #include <Eigen/Core>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <type_traits>
 #include <vector>
 
+#include "imitate/core/option_schema.hpp"
 #include "imitate/core/velocity_model.hpp"
 
 namespace imitate::cli {
@@ -18,6 +21,27 @@ Eigen::VectorXd parseVector(const std::string& text, const std::string& what);
 Eigen::VectorXd parseTimeGrid(const std::string& text);
 /// One time per line (or a CSV whose first column is t, with an optional header).
 Eigen::VectorXd readTimesFile(const std::string& path);
+
+/// The check of a number flag: the text must be a number (an integer for kInteger) in `range`,
+/// and for an integer also fit the flag's type, between `type_lo` and `type_hi`. A bad value
+/// reads "--budget: expected an integer in [1, inf), got '0'" (CLI11 prefixes the flag name),
+/// the wording of every other option (option_text::expected). An accepted value is rewritten to
+/// its plain form ("2e3" -> "2000"), so the flag's conversion takes what the check took; add it
+/// with ->transform() (CLI11's ->check() would discard the rewrite).
+CLI::Validator numberCheck(OptionKind kind, const OptionRange& range, const std::string& unit,
+                           double type_lo, double type_hi);
+
+/// numberCheck for a flag of type T (an integral type or double).
+template <class T>
+CLI::Validator inRange(const OptionRange& range, const std::string& unit = "") {
+  static_assert(std::is_arithmetic_v<T> && !std::is_same_v<T, bool>);
+  if constexpr (std::is_integral_v<T>)
+    return numberCheck(OptionKind::kInteger, range, unit,
+                       static_cast<double>(std::numeric_limits<T>::lowest()),
+                       static_cast<double>(std::numeric_limits<T>::max()));
+  else
+    return numberCheck(OptionKind::kReal, range, unit, -OptionRange::kInf, OptionRange::kInf);
+}
 
 nlohmann::json toJson(const Eigen::VectorXd& v);
 /// Prints the JSON document on stdout (one line, then a newline) and flushes.

@@ -77,13 +77,13 @@ void registerAdaptCommand(CLI::App& app) {
   sub->add_option("--seed", a->seed, "Seed of the run (recorded in the summary)")->required();
   sub->add_option("--budget", a->budget, "Trial cap (the paper's 10,000)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->transform(inRange<long>(OptionRange::atLeast(1)));
   sub->add_option("--rollouts", a->rollouts, "Rollout cap, counting every rollout (0: = budget)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->transform(inRange<long>(OptionRange::atLeast(0)));
   sub->add_option("--max-time", a->max_time, "Wall-time cap [s] (0: none)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->transform(inRange<double>(OptionRange::atLeast(0), "s"));
   sub->add_flag("--continue", a->keep_going,
                 "Continue to the budget after the first success instead of stopping there");
   sub->add_option("--set", a->set, "Method option key=value (repeatable)");

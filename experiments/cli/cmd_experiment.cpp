@@ -42,7 +42,7 @@ void registerExperimentCommands(CLI::App& app) {
     sub->add_flag("--quick", a->quick, "The spec's quick variant (fewer starts, runs and trials)");
     sub->add_option("--out", a->out, "Output directory")->required();
     sub->add_option("--jobs,-j", a->jobs, "Worker threads (default: the number of cores)")
-        ->check(CLI::Range(0, 1024));
+        ->transform(inRange<int>(OptionRange::closed(0, 1024)));
     sub->add_flag("--resume", a->resume, "Skip the cells already in DIR/results.jsonl");
     sub->add_flag("--mpi", a->mpi, "Run under mpirun: rank 0 hands out cells and writes");
     sub->add_flag("--no-report", a->no_report, "Do not write the report at the end");

@@ -51,7 +51,7 @@ void registerPipelineCommands(CLI::App& app) {
                     "Scene YAML, or a built-in scene: paper (the default) or panda");
     sub->add_option("--count", a->count, "Number of demonstrations")
         ->capture_default_str()
-        ->check(CLI::Range(1, 100000));
+        ->transform(inRange<int>(OptionRange::closed(1, 100000)));
     sub->add_option("--seed", a->seed, "Seed of the demonstrator")->capture_default_str();
     sub->add_option("--out", a->out, "Output CSV")->required();
     addCommand(app, sub, [a]() {
@@ -76,21 +76,21 @@ void registerPipelineCommands(CLI::App& app) {
     sub->add_option("--demos", a->demos, "Demonstrations CSV (demo,t,<names>)")->required();
     sub->add_option("--components,-K", a->components, "Number of Gaussians K")
         ->capture_default_str()
-        ->check(CLI::Range(1, 1000));
+        ->transform(inRange<int>(OptionRange::closed(1, 1000)));
     sub->add_option("--init", a->init, "EM initialisation: slices (equal time slices) or kmeans")
         ->capture_default_str()
         ->check(CLI::IsMember({"slices", "kmeans"}));
     sub->add_option("--regularization", a->regularization,
                     "Fraction of each dimension's data variance added to covariance diagonals")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->transform(inRange<double>(OptionRange::atLeast(0)));
     sub->add_option("--duration", a->duration,
                     "Common duration T the demos are aligned to [s] (0: their mean)")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->transform(inRange<double>(OptionRange::atLeast(0), "s"));
     sub->add_option("--samples", a->samples, "Samples per aligned demo (0: their mean count)")
         ->capture_default_str()
-        ->check(CLI::NonNegativeNumber);
+        ->transform(inRange<int>(OptionRange::atLeast(0)));
     sub->add_option("--out", a->out, "Output model JSON")->required();
     addCommand(app, sub, [a]() {
       const DemoSet set = readDemoCsv(a->demos);

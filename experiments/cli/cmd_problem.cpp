@@ -250,7 +250,7 @@ void registerProblemCommands(CLI::App& app) {
     sub->add_option("--bound-radius", a->bound_radius,
                     "Half-width of the suggested box around the initial means [rad/s]")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->transform(inRange<double>(OptionRange::above(0), "rad/s"));
     sub->add_option("--out", a->out, "Output JSON")->required();
     addCommand(app, sub, [a]() {
       const ProblemSetup setup = a->problem.toSetup();
@@ -274,7 +274,7 @@ void registerProblemCommands(CLI::App& app) {
     sub->add_option("--problem", a->problem_file, "Problem JSON written by `imitate problem`");
     sub->add_option("--jobs,-j", a->jobs, "Parallel workers (order and numbers do not change)")
         ->capture_default_str()
-        ->check(CLI::Range(1, 256));
+        ->transform(inRange<int>(OptionRange::closed(1, 256)));
     sub->add_option("--trajectory-dir", a->trajectory_dir,
                     "Write each rollout's trajectory CSV there as traj_<line>.csv");
     addCommand(app, sub, [a]() {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -139,6 +140,60 @@ TEST(Cli, BadInputGivesAClearErrorAndNonZeroExit) {
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args << " printed numbers: " << r.out;
   }
+}
+
+TEST(Cli, NumberFlagsOutOfRangeSayTheIntervalBriefly) {
+  // Each range error names the flag, the interval as every other option writes it ("[1, inf)")
+  // and the text given; never the 300-digit limits of a numeric type.
+  struct Case {
+    std::string args, expect;
+  };
+  const std::string tmp = tempDir("ranges").string();
+  const Case cases[] = {
+      {"adapt --method ds-only --start-index 3 --seed 1 --budget 0",
+       "--budget: expected an integer in [1, inf), got '0'"},
+      {"adapt --method ds-only --start-index 3 --seed 1 --budget 1.5",
+       "--budget: expected an integer in [1, inf), got '1.5'"},
+      {"adapt --method ds-only --start-index 3 --seed 1 --rollouts -1",
+       "--rollouts: expected an integer in [0, inf), got '-1'"},
+      {"adapt --method ds-only --start-index 3 --seed 1 --max-time -1",
+       "--max-time: expected a number in [0, inf) (s), got '-1'"},
+      {"adapt --method ds-only --start-index 3 --seed 1 --max-time nan",
+       "--max-time: expected a number in [0, inf) (s), got 'nan'"},
+      {"evaluate --start-index 3 --jobs 0", "--jobs: expected an integer in [1, 256], got '0'"},
+      {"evaluate --start-index 3 --jobs 1e10",
+       "--jobs: expected an integer in [1, 256], got '1e10'"},
+      {"problem --bound-radius -1 --out " + tmp + "/p.json",
+       "--bound-radius: expected a number in (0, inf) (rad/s), got '-1'"},
+      {"problem --bound-radius 0 --out " + tmp + "/p.json",
+       "--bound-radius: expected a number in (0, inf) (rad/s), got '0'"},
+      {"demos --count 0 --out " + tmp + "/d.csv",
+       "--count: expected an integer in [1, 100000], got '0'"},
+      {"learn --demos x.csv --out m.json --components 1001",
+       "--components: expected an integer in [1, 1000], got '1001'"},
+      {"learn --demos x.csv --out m.json --regularization -0.1",
+       "--regularization: expected a number in [0, inf), got '-0.1'"},
+      {"learn --demos x.csv --out m.json --duration abc",
+       "--duration: expected a number in [0, inf) (s), got 'abc'"},
+      // In the interval but too large for the flag's int.
+      {"learn --demos x.csv --out m.json --samples 1e10",
+       "--samples: expected an integer in [0, inf) that fits the flag, got '1e10'"},
+      {"experiment --out " + tmp + "/e --jobs 2000",
+       "--jobs: expected an integer in [0, 1024], got '2000'"},
+  };
+  const std::regex long_number("[0-9]{7,}");
+  for (const auto& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_NE(r.code, 0) << c.args;
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
+    EXPECT_FALSE(std::regex_search(r.err, long_number)) << c.args << "\nstderr: " << r.err;
+    EXPECT_LT(r.err.size(), 200u) << c.args << "\nstderr: " << r.err;
+    EXPECT_TRUE(r.out.empty()) << c.args << " printed: " << r.out;
+  }
+  // A whole number written with an exponent is an integer: taken, as the option tables take it.
+  const Result ok = run("adapt --method ds-only --start-index 3 --seed 1 --budget 2e3");
+  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(nlohmann::json::parse(ok.out)["method"], "ds-only");
 }
 
 TEST(Cli, AdaptPrintsTheSummaryAndWritesLogAndTrajectory) {
