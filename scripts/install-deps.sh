@@ -12,6 +12,8 @@ packages=(
   libopenmpi-dev openmpi-bin gnuplot-nox libpagmo-dev
   clang-format
   liburdfdom-dev libtinyxml2-dev
+  # scripts/compare_reference_optimizers.py: the reference COBYLA, Nelder-Mead and CMA-ES
+  python3-scipy python3-cmaes
 )
 
 missing=()
