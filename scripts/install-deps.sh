@@ -12,7 +12,10 @@ packages=(
   libopenmpi-dev openmpi-bin gnuplot-nox libpagmo-dev
   clang-format
   liburdfdom-dev libtinyxml2-dev
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-scipy
+  # the Python module (python/) and its tests
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # scipy: examples/python and scripts/compare_reference_optimizers.py (with python3-cmaes)
+  python3-scipy python3-cmaes
 )
 
 missing=()
