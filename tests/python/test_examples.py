@@ -10,8 +10,18 @@ import sys
 import pytest
 
 
+def child_env():
+    """This environment with PYTHONPATH made absolute: the examples run in a temporary
+    directory, and a relative PYTHONPATH (build/release/python) would not reach the module."""
+    env = dict(os.environ)
+    if env.get("PYTHONPATH"):
+        env["PYTHONPATH"] = os.pathsep.join(os.path.abspath(p)
+                                            for p in env["PYTHONPATH"].split(os.pathsep) if p)
+    return env
+
+
 def run_example(source_dir, name, args, cwd, block_matplotlib=False):
-    script = os.path.join(source_dir, "examples", "python", name)
+    script = os.path.abspath(os.path.join(source_dir, "examples", "python", name))
     assert os.path.isfile(script), script
     if block_matplotlib:  # as if it were not installed: `import matplotlib` raises ImportError
         command = [sys.executable, "-c",
@@ -20,7 +30,7 @@ def run_example(source_dir, name, args, cwd, block_matplotlib=False):
                    script] + args
     else:
         command = [sys.executable, script] + args
-    proc = subprocess.run(command, cwd=str(cwd), env=dict(os.environ), capture_output=True,
+    proc = subprocess.run(command, cwd=str(cwd), env=child_env(), capture_output=True,
                           text=True, timeout=120)
     assert proc.returncode == 0, "%s failed (%d):\n%s%s" % (name, proc.returncode, proc.stdout,
                                                           proc.stderr)
