@@ -34,7 +34,9 @@ if(NOT _imitate_numpy_rc EQUAL 0)
 endif()
 message(STATUS "imitate Python module for ${Python3_EXECUTABLE} (${Python3_VERSION})")
 
-set(IMITATE_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+# lib/, not CMAKE_INSTALL_LIBDIR: with prefix /usr that is lib/x86_64-linux-gnu, which Debian's
+# python3 does not search; /usr/lib/python3/dist-packages it does.
+set(IMITATE_PYTHON_INSTALL_DIR "lib/python3/dist-packages" CACHE STRING
   "Where `cmake --install` puts the imitate package, relative to the prefix")
 
 pybind11_add_module(imitate_python MODULE NO_EXTRAS

@@ -31,7 +31,7 @@ def rpy_matrix(rpy):
 
 
 def box_edges(obstacle):
-    """The 12 edges of a box obstacle of scene.to_dict(), each a (2, 3) array [m]."""
+    """The 12 edges of a box obstacle of scene.resolved(), each a (2, 3) array [m]."""
     half = 0.5 * np.asarray(obstacle["size"])
     signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
     corners = np.asarray(obstacle["center"]) + (signs * half) @ rpy_matrix(obstacle["rpy"]).T
@@ -115,7 +115,7 @@ def main():
            summary.rollouts))
     print(describe("DS", ds))
     print(describe(args.method, adapted))
-    scene_dict = problem.scene.to_dict()
+    scene_dict = problem.scene.resolved()
     for obstacle in obstacles_to_draw(scene_dict):
         print("obstacle %s (%s): centre (%.3f, %.3f, %.3f) m" %
               ((obstacle["name"], obstacle["type"]) + tuple(obstacle["center"])))

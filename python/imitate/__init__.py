@@ -17,6 +17,8 @@ field), a missing file FileNotFoundError, a wrong type TypeError.
 """
 
 import json as _json
+
+import numpy as _numpy  # noqa: F401  (fail at import, not at the first array, without NumPy)
 import operator as _operator
 import os as _os
 

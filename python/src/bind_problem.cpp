@@ -159,14 +159,16 @@ void bindProblem(py::module_& m) {
           "the total reward (eq. 13)")
       .def_property_readonly(
           "reward_parts", [](const PyRollout& r) { return r.r.reward.labelled(); },
-          "the reward's labelled parts (deviation, goal, penetration, total)")
+          "the reward's labelled parts: deviation, goal_term, penetration (they sum to reward)")
       .def_property_readonly("success", [](const PyRollout& r) { return r.r.success; })
       .def_property_readonly(
           "final_distance", [](const PyRollout& r) { return r.r.final_distance; },
           "|q_N - goal| [rad]")
       .def_property_readonly(
           "min_clearance", [](const PyRollout& r) { return r.r.min_clearance; },
-          "the smallest clearance along the rollout [m]; inf without a contact model")
+          "the smallest clearance along the rollout [m]; inf without a contact model. A blocking "
+          "contact model stops the arm at the surface, so a blocked rollout has a clearance near "
+          "0 and collided=True")
       .def_property_readonly("collided", [](const PyRollout& r) { return r.r.collided; })
       .def_property_readonly("contact_steps", [](const PyRollout& r) { return r.r.contact_steps; })
       .def_property_readonly(
@@ -289,7 +291,9 @@ void bindProblem(py::module_& m) {
           },
           py::arg("x"), py::arg("exploration") = py::none(),
           "The rollout of parameters x (K*n,); with exploration (N, n) added to the profile, the "
-          "stochastic policy's rollout. Deterministic.")
+          "stochastic policy's rollout. Deterministic. Holds the GIL (one rollout is tens of "
+          "microseconds): Python threads calling it run one at a time; use evaluate_batch to "
+          "run rollouts in parallel.")
       .def(
           "evaluate_path",
           [](PyProblem& p, py::handle path) {

@@ -79,8 +79,10 @@ void bindScene(py::module_& m) {
           "source",
           [](const PyScene& s) { return s.path.empty() ? std::string("<string>") : s.path; })
       .def(
-          "to_dict", [](const PyScene& s) { return jsonLoads(sceneToJson(*s.scene)); },
-          "The resolved scene (obstacles, box, target, starts, goal, links) as a dict.")
+          "resolved", [](const PyScene& s) { return jsonLoads(sceneToJson(*s.scene)); },
+          "The resolved scene as a dict: every obstacle (with the box and the table), the box "
+          "and target, the starts as postures and hand points, the goal posture, the arm's "
+          "links. A description (what `imitate scene` prints), not scene YAML keys.")
       .def(
           "check",
           [](const PyScene& s, py::handle q) {

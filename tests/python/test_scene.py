@@ -39,7 +39,7 @@ def test_builtin_dict_and_file_scenes_agree(source_dir):
     panda = imitate.Scene.builtin("panda")
     assert panda.arm_name == "panda" and panda.starts.shape[1] == 7
     assert sorted(imitate.Scene.builtin_names()) == ["panda", "paper"]
-    d = builtin.to_dict()
+    d = builtin.resolved()
     assert len(d["starts"]["hand"]) == 23
 
 
