@@ -15,6 +15,14 @@ python=$(sed -n 's/^Python3_EXECUTABLE:[A-Z]*=//p' build/release/CMakeCache.txt)
 site=$(sed -n 's/^IMITATE_PYTHON_INSTALL_DIR:[A-Z]*=//p' build/release/CMakeCache.txt)
 if [ -n "$python" ] && [ -n "$site" ]; then
   root=$PWD
-  (cd / && PYTHONPATH="$root/build/install/$site" "$python" -c \
-    'import imitate; p = imitate.Problem(start=1); r = p.evaluate(p.initial_parameters); print("installed python module", imitate.__version__, "from", imitate.__file__, "reward", r.reward)')
+  (cd / && PYTHONPATH="$root/build/install/$site" "$python" - "$root/build/install/$site" <<'PY'
+import os, sys
+import imitate
+where = os.path.realpath(imitate.__file__)
+assert where.startswith(os.path.realpath(sys.argv[1])), "imported %s, not the installed copy" % where
+p = imitate.Problem(scene=imitate.Scene.builtin("panda"), start=1)
+r = p.evaluate(p.initial_parameters)
+print("installed python module", imitate.__version__, "from", where, "- panda reward", r.reward)
+PY
+  )
 fi

@@ -1,5 +1,8 @@
 // Demonstrations, GMM models, GMR and arm kinematics.
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <filesystem>
 
 #include <fstream>
 #include <sstream>
@@ -18,9 +21,12 @@ namespace {
 using ArmPtr = std::shared_ptr<ArmModel>;  // pybind11 holders cannot be const; never mutated
 using ModelPtr = std::shared_ptr<VelocityModel>;
 
-DemoSet demosFromPython(const py::list& demos, const py::object& names) {
+DemoSet demosFromPython(const py::object& demos_in, const py::object& names) {
   DemoSet set;
-  if (demos.empty()) throw py::value_error("demos: expected at least one (t, x) pair");
+  if (py::isinstance<py::str>(demos_in) || !py::isinstance<py::sequence>(demos_in))
+    throw py::type_error("demos: expected a sequence of (t, x) pairs");
+  const py::sequence demos = py::reinterpret_borrow<py::sequence>(demos_in);
+  if (demos.size() == 0) throw py::value_error("demos: expected at least one (t, x) pair");
   int id = 0;
   for (const py::handle item : demos) {
     const std::string where = "demos[" + std::to_string(id) + "]";
@@ -42,7 +48,14 @@ DemoSet demosFromPython(const py::list& demos, const py::object& names) {
   if (names.is_none()) {
     for (int j = 0; j < dim; ++j) set.names.push_back("q" + std::to_string(j));
   } else {
-    set.names = names.cast<std::vector<std::string>>();
+    if (py::isinstance<py::str>(names) || !py::isinstance<py::sequence>(names))
+      throw py::type_error("names: expected a sequence of " + std::to_string(dim) + " strings");
+    for (const py::handle n : names) {
+      if (!py::isinstance<py::str>(n))
+        throw py::type_error("names: expected strings, got " +
+                             py::str(py::type::of(n).attr("__name__")).cast<std::string>());
+      set.names.push_back(n.cast<std::string>());
+    }
   }
   set.validate("demos");
   return set;
@@ -87,14 +100,17 @@ void bindCore(py::module_& m) {
            "Demonstrations([(t, x), ...], names=None): names default to q0..q{d-1}.")
       .def_static(
           "read",
-          [](const std::string& path) {
-            requireFile(path, "demonstrations file");
-            return readDemoCsv(path);
+          [](const std::filesystem::path& path) {
+            requireFile(path.string(), "demonstrations file");
+            return readDemoCsv(path.string());
           },
           py::arg("path"),
           "Reads the demonstrations CSV (columns demo, t, then one per dimension).")
       .def(
-          "write", [](const DemoSet& s, const std::string& path) { writeDemoCsv(s, path); },
+          "write",
+          [](const DemoSet& s, const std::filesystem::path& path) {
+            writeDemoCsv(s, path.string());
+          },
           py::arg("path"), "Writes the demonstrations CSV.")
       .def(
           "to_csv",
@@ -137,9 +153,9 @@ void bindCore(py::module_& m) {
       "D = 1 + n. Immutable.")
       .def_static(
           "load",
-          [](const std::string& path) {
-            requireFile(path, "model file");
-            return std::make_shared<VelocityModel>(loadVelocityModel(path));
+          [](const std::filesystem::path& path) {
+            requireFile(path.string(), "model file");
+            return std::make_shared<VelocityModel>(loadVelocityModel(path.string()));
           },
           py::arg("path"), "Reads a model JSON (as written by `imitate learn` or save()).")
       .def_static(
@@ -150,7 +166,9 @@ void bindCore(py::module_& m) {
           py::arg("text"), py::arg("source") = "<string>")
       .def(
           "save",
-          [](const VelocityModel& v, const std::string& path) { saveVelocityModel(v, path); },
+          [](const VelocityModel& v, const std::filesystem::path& path) {
+            saveVelocityModel(v, path.string());
+          },
           py::arg("path"))
       .def("to_json", [](const VelocityModel& v) { return velocityModelToJson(v); })
       .def_readonly("duration", &VelocityModel::duration, "T, the demonstrated duration [s]")
@@ -250,8 +268,9 @@ void bindCore(py::module_& m) {
           "The Franka Emika Panda (7 DOF), from the URDF shipped with the library.")
       .def_static(
           "from_urdf",
-          [](const std::string& urdf, const std::string& srdf, const std::string& base_link,
-             const std::string& tip_link) {
+          [](const std::filesystem::path& urdf_path, const std::filesystem::path& srdf_path,
+             const std::string& base_link, const std::string& tip_link) {
+            const std::string urdf = urdf_path.string(), srdf = srdf_path.string();
             requireFile(urdf, "URDF file");
             if (!srdf.empty()) requireFile(srdf, "SRDF file");
             UrdfArmOptions o;

@@ -1,5 +1,6 @@
 // The experiment harness: run a spec, read its records back, write its report.
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <filesystem>
 
@@ -74,7 +75,8 @@ void bindExperiments(py::module_& m) {
 
   m.def(
       "write_report",
-      [](const std::string& dir) {
+      [](const std::filesystem::path& dir_path) {
+        const std::string dir = dir_path.string();
         requireFile((std::filesystem::path(dir) / "results.jsonl").string(), "results file");
         ReportOutcome rep;
         {

@@ -1,9 +1,13 @@
 // Problems, rollouts, the method registry and solve().
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
 #include <chrono>
+#include <filesystem>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <thread>
 
 #include "bindings.hpp"
@@ -74,10 +78,8 @@ PyProblem makeProblem(const py::object& scene, const py::object& model, const py
     requireFile(s.scene_path, "scene file");
   } else if (py::isinstance<PyScene>(scene)) {
     const PyScene& ps = scene.cast<const PyScene&>();
-    if (!ps.yaml.empty())
-      s.scene_yaml = ps.yaml;
-    else
-      s.scene_path = ps.path;
+    s.scene_yaml = ps.yaml;
+    s.scene_dir = ps.dir;
   } else if (py::isinstance<py::str>(scene)) {
     s.scene_path = scene.cast<std::string>();
     const auto names = Scene::builtinNames();
@@ -94,9 +96,12 @@ PyProblem makeProblem(const py::object& scene, const py::object& model, const py
   } else if (!model.is_none()) {
     throw py::type_error("model: expected an imitate.Model, a path or None");
   }
-  if (py::isinstance<py::int_>(start) && !py::isinstance<py::bool_>(start)) {
+  if (PyIndex_Check(start.ptr()) && !py::isinstance<py::bool_>(start) &&
+      !py::isinstance<py::array>(start)) {  // int or a NumPy integer: a 1-based index
+    const py::object as_int = py::reinterpret_steal<py::object>(PyNumber_Index(start.ptr()));
+    if (!as_int) throw py::error_already_set();
     int overflow = 0;
-    const long long index = PyLong_AsLongLongAndOverflow(start.ptr(), &overflow);
+    const long long index = PyLong_AsLongLongAndOverflow(as_int.ptr(), &overflow);
     if (overflow != 0 || index < 1 || index > std::numeric_limits<int>::max())
       throw py::value_error("start: a 1-based start index is an integer >= 1, got " +
                             py::str(start).cast<std::string>());
@@ -203,7 +208,8 @@ void bindProblem(py::module_& m) {
            "problem_option_names() lists them.")
       .def_static(
           "load",
-          [](const std::string& path) {
+          [](const std::filesystem::path& file) {
+            const std::string path = file.string();
             requireFile(path, "problem file");
             return build(setupFromDescription(path));
           },
@@ -232,12 +238,30 @@ void bindProblem(py::module_& m) {
       .def_property_readonly(
           "options", [](const PyProblem& p) { return problemSetupOptionTable().toMap(p.setup); },
           "every problem option as text")
-      .def_property_readonly(
-          "scene",
-          [](const PyProblem& p) -> py::object {
-            if (!p.resolved.scene) return py::none();
-            return py::cast(PyScene{p.resolved.scene, p.setup.scene_path, p.setup.scene_yaml});
-          })
+      .def_property_readonly("scene",
+                             [](const PyProblem& p) -> py::object {
+                               if (!p.resolved.scene) return py::none();
+                               if (!p.setup.scene_yaml.empty())
+                                 return py::cast(PyScene{p.resolved.scene, p.setup.scene_yaml,
+                                                         p.setup.scene_dir, "<problem>"});
+                               // A path or built-in name: its text now (the scene itself is the one
+                               // resolved).
+                               const std::string path =
+                                   p.setup.scene_path.empty() ? "paper" : p.setup.scene_path;
+                               const auto names = Scene::builtinNames();
+                               std::string yaml, dir = std::filesystem::current_path().string();
+                               if (std::find(names.begin(), names.end(), path) != names.end() &&
+                                   !std::filesystem::exists(path)) {
+                                 yaml = Scene::builtinYaml(path);
+                               } else {
+                                 std::ifstream in(path);
+                                 std::stringstream text;
+                                 text << in.rdbuf();
+                                 yaml = text.str();
+                                 dir = std::filesystem::absolute(path).parent_path().string();
+                               }
+                               return py::cast(PyScene{p.resolved.scene, yaml, dir, path});
+                             })
       .def_property_readonly("model",
                              [](const PyProblem& p) {
                                // The holder must be non-const for pybind11; Model has no mutating
@@ -359,8 +383,14 @@ void bindProblem(py::module_& m) {
                   stop = true;
                 }
               };
-              for (int w = 1; w < workers; ++w) pool.emplace_back(guarded);
-              guarded();
+              try {
+                for (int w = 1; w < workers; ++w) pool.emplace_back(guarded);
+              } catch (const std::system_error&) {  // no more threads: the ones started finish
+                std::lock_guard<std::mutex> lock(mu);
+                if (!error) error = std::current_exception();
+                stop = true;
+              }
+              if (!stop) guarded();
               for (auto& t : pool) t.join();
               if (error) std::rethrow_exception(error);
             });

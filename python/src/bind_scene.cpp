@@ -1,7 +1,11 @@
 // Scenes (YAML files, text or built-in names), posture checks and synthetic demonstrations.
 #include <pybind11/stl.h>
 
+#include <pybind11/stl/filesystem.h>
+
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "bindings.hpp"
 #include "convert.hpp"
@@ -32,27 +36,38 @@ void bindScene(py::module_& m) {
                       "Scene.builtin.")
       .def_static(
           "load",
-          [](const std::string& path) {
-            requireFile(path, "scene file");
-            return PyScene{resolveScene(path), path, ""};
+          [](const std::filesystem::path& path) {
+            const std::string file = path.string();
+            requireFile(file, "scene file");
+            std::ifstream in(file);
+            std::stringstream text;
+            text << in.rdbuf();
+            const std::string dir = std::filesystem::absolute(path).parent_path().string();
+            return PyScene{std::make_shared<const Scene>(parseScene(text.str(), file, dir)),
+                           text.str(), dir, file};
           },
           py::arg("path"), "Reads and validates a scene YAML file.")
       .def_static(
           "builtin",
           [](const std::string& name) {
-            return PyScene{std::make_shared<const Scene>(Scene::builtin(name)), name, ""};
+            auto scene = std::make_shared<const Scene>(Scene::builtin(name));
+            return PyScene{scene, Scene::builtinYaml(name),
+                           std::filesystem::current_path().string(), name};
           },
           py::arg("name") = "paper", "A built-in scene: 'paper' (HOAP-3) or 'panda'.")
       .def_static("builtin_names", &Scene::builtinNames)
       .def_static(
           "from_yaml",
-          [](const std::string& text, const std::string& source, const std::string& base_dir) {
-            return PyScene{std::make_shared<const Scene>(parseScene(text, source, base_dir)), "",
-                           text};
+          [](const std::string& text, const std::string& source,
+             const std::filesystem::path& base_dir) {
+            const std::string dir = base_dir.empty() ? std::filesystem::current_path().string()
+                                                     : std::filesystem::absolute(base_dir).string();
+            return PyScene{std::make_shared<const Scene>(parseScene(text, source, dir)), text, dir,
+                           source};
           },
           py::arg("text"), py::arg("source") = "<string>", py::arg("base_dir") = "",
           "Parses scene YAML; relative URDF/SRDF paths resolve against base_dir (default: the "
-          "working directory).")
+          "working directory at this call).")
       .def_property_readonly("arm_name", [](const PyScene& s) { return s.scene->arm_name; })
       .def_property_readonly(
           "arm", [](const PyScene& s) { return std::make_shared<ArmModel>(s.scene->arm); })
@@ -75,9 +90,9 @@ void bindScene(py::module_& m) {
                                  names.push_back(o.name);
                                return names;
                              })
+      .def_property_readonly("source", [](const PyScene& s) { return s.source; })
       .def_property_readonly(
-          "source",
-          [](const PyScene& s) { return s.path.empty() ? std::string("<string>") : s.path; })
+          "yaml", [](const PyScene& s) { return s.yaml; }, "the scene's YAML text")
       .def(
           "resolved", [](const PyScene& s) { return jsonLoads(sceneToJson(*s.scene)); },
           "The resolved scene as a dict: every obstacle (with the box and the table), the box "
@@ -93,16 +108,24 @@ void bindScene(py::module_& m) {
           "The arm at posture q (n,) in the scene: collision (obstacles or self), the smallest "
           "signed distance, the nearest link and obstacle, every shape in world coordinates.")
       .def("__repr__", [](const PyScene& s) {
-        return "<imitate.Scene " + (s.path.empty() ? std::string("<string>") : s.path) + ": arm " +
-               s.scene->arm_name + ", " + std::to_string(s.scene->allObstacles().size()) +
-               " obstacles>";
+        return "<imitate.Scene " + s.source + ": arm " + s.scene->arm_name + ", " +
+               std::to_string(s.scene->allObstacles().size()) + " obstacles>";
       });
 
   m.def(
       "synthetic_demos",
-      [](const PyScene* scene, int count, double duration, double sample_rate, std::uint64_t seed) {
-        const std::shared_ptr<const Scene> sc =
-            scene ? scene->scene : std::make_shared<const Scene>(Scene::paperDefault());
+      [](const py::object& scene, int count, double duration, double sample_rate,
+         std::uint64_t seed) {
+        std::shared_ptr<const Scene> sc;
+        if (scene.is_none()) {
+          sc = std::make_shared<const Scene>(Scene::paperDefault());
+        } else if (py::isinstance<PyScene>(scene)) {
+          sc = scene.cast<const PyScene&>().scene;
+        } else if (py::isinstance<py::str>(scene)) {
+          sc = resolveScene(scene.cast<std::string>());  // a built-in name or a file
+        } else {
+          throw py::type_error("scene: expected an imitate.Scene, a path or a built-in name");
+        }
         DemonstratorOptions o;
         o.count = count;
         o.duration = duration;
@@ -112,7 +135,7 @@ void bindScene(py::module_& m) {
         py::gil_scoped_release release;
         return synthesizeDemonstrations(sc->arm, sc->task, o, seed);
       },
-      py::arg("scene") = nullptr, py::arg("count") = DemonstratorOptions{}.count,
+      py::arg("scene") = py::none(), py::arg("count") = DemonstratorOptions{}.count,
       py::arg("duration") = DemonstratorOptions{}.duration,
       py::arg("sample_rate") = DemonstratorOptions{}.sample_rate, py::arg("seed") = 1,
       "The synthetic demonstrator's reaching movements in the scene (default: the paper's), as "

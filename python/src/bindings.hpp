@@ -16,11 +16,14 @@ namespace imitate::py_bind {
 
 namespace py = pybind11;
 
-/// A scene and where it came from: a file (its path, so relative URDF paths resolve) or text.
+/// A scene with its YAML text, read once: a Problem made from it parses that text again (with
+/// `dir` for relative URDF/SRDF paths), so it gets this scene even if the file changed or the
+/// working directory moved since.
 struct PyScene {
   std::shared_ptr<const Scene> scene;
-  std::string path;  ///< the file or built-in name; empty when made from text
-  std::string yaml;  ///< the text; empty when made from a file or a built-in name
+  std::string yaml;    ///< the scene's text (a built-in's compiled-in text)
+  std::string dir;     ///< absolute directory relative paths in `yaml` resolve against
+  std::string source;  ///< the file, the built-in name, or what from_yaml was told
 };
 
 void bindCore(py::module_& m);         // demonstrations, models, GMR, arms

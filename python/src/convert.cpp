@@ -30,11 +30,24 @@ std::string shapeText(long rows, long cols) {
 
 py::array_t<double, py::array::c_style | py::array::forcecast> asArray(py::handle obj,
                                                                        const std::string& name) {
-  if (obj.is_none()) valueError(name + ": expected an array of numbers, got None");
-  if (py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
-    valueError(name + ": expected an array of numbers, got a string");
-  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(obj);
-  if (!a) valueError(name + ": expected an array of numbers");
+  if (obj.is_none() || py::isinstance<py::str>(obj) || py::isinstance<py::bytes>(obj))
+    throw py::type_error(name + ": expected an array of numbers, got " +
+                         py::str(py::type::of(obj).attr("__name__")).cast<std::string>());
+  // Real numbers only: NumPy would cast complex (dropping the imaginary part), strings (parsing
+  // them) and dates to float64 without a word.
+  py::object arr;
+  try {
+    arr = py::module_::import("numpy").attr("asarray")(obj);
+  } catch (py::error_already_set& e) {
+    if (e.matches(PyExc_MemoryError)) throw;
+    throw py::value_error(name + ": expected an array of numbers (" + std::string(e.what()) + ")");
+  }
+  const std::string kind = py::str(arr.attr("dtype").attr("kind")).cast<std::string>();
+  if (kind != "i" && kind != "u" && kind != "f")
+    throw py::type_error(name + ": expected real numbers, got dtype " +
+                         py::str(arr.attr("dtype")).cast<std::string>());
+  auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(arr);
+  if (!a) throw py::value_error(name + ": expected an array of numbers");
   return a;
 }
 
@@ -100,17 +113,24 @@ void requireFile(const std::string& path, const std::string& what) {
 }
 
 std::string optionText(py::handle value, const std::string& key) {
-  if (py::isinstance<py::bool_>(value)) return value.cast<bool>() ? "true" : "false";
-  if (py::isinstance<py::int_>(value) || PyIndex_Check(value.ptr()))  // int, numpy integers
-    return py::str(py::int_(py::reinterpret_borrow<py::object>(value))).cast<std::string>();
-  if (py::isinstance<py::float_>(value)) {
-    const double v = value.cast<double>();
+  const py::module_ np = py::module_::import("numpy");
+  if (py::isinstance<py::array>(value))
+    throw py::type_error(key + ": expected a bool, int, float or str, got an array");
+  if (py::isinstance<py::bool_>(value) || py::isinstance(value, np.attr("bool_")))
+    return py::cast<bool>(py::bool_(py::reinterpret_borrow<py::object>(value))) ? "true" : "false";
+  if (PyIndex_Check(value.ptr())) {  // int and NumPy's integers
+    const py::object index = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (!index) throw py::error_already_set();
+    return py::str(index).cast<std::string>();
+  }
+  if (py::isinstance<py::float_>(value) || py::isinstance(value, np.attr("floating"))) {
+    const double v = py::cast<double>(py::float_(py::reinterpret_borrow<py::object>(value)));
     if (std::isnan(v)) throw py::value_error(key + ": expected a number, got NaN");
     return option_text::formatReal(v);
   }
   if (py::isinstance<py::str>(value)) return value.cast<std::string>();
   throw py::type_error(key + ": expected a bool, int, float or str, got " +
-                       py::str(py::type::of(value)).cast<std::string>());
+                       py::str(py::type::of(value).attr("__name__")).cast<std::string>());
 }
 
 }  // namespace imitate::py_bind

@@ -23,6 +23,11 @@ def test_jacobian_is_the_derivative_of_fk(arm):
             dq[i] = h
             col = (arm.fk(q + dq) - arm.fk(q - dq)) / (2 * h)
             np.testing.assert_allclose(J[:3, i], col, atol=1e-7)
+            # Angular rows: the tool frame's rotation R(q + h e_i) R(q - h e_i)^T ~ exp(2h [w]x).
+            Rp, Rm = arm.tool_pose(q + dq)[:3, :3], arm.tool_pose(q - dq)[:3, :3]
+            A = Rp @ Rm.T
+            W = (A - A.T) / (4 * h)  # antisymmetric part: [w]x to O(h^2)
+            np.testing.assert_allclose(J[3:, i], [W[2, 1], W[0, 2], W[1, 0]], atol=1e-6)
         T = arm.tool_pose(q)
         assert T.shape == (4, 4)
         np.testing.assert_allclose(T[:3, 3], arm.fk(q), atol=1e-12)
@@ -48,7 +53,8 @@ def test_ik_reaches_a_point_fk_reached(arm):
 
 def test_the_panda_is_the_urdf_in_the_shared_data(shared_dir):
     d = os.path.join(shared_dir, "external-data", "panda")
-    arm = imitate.Arm.from_urdf(os.path.join(d, "panda.urdf"), os.path.join(d, "panda.srdf"))
+    import pathlib
+    arm = imitate.Arm.from_urdf(pathlib.Path(d) / "panda.urdf", pathlib.Path(d) / "panda.srdf")
     builtin = imitate.Arm.panda()
     assert arm.dof == builtin.dof == 7
     assert arm.joint_names == ["panda_joint%d" % i for i in range(1, 8)]
@@ -76,7 +82,11 @@ def test_bad_postures_are_refused_with_the_shape():
         arm.jacobian(np.zeros((2, 2)))
     with pytest.raises(ValueError, match=r"q\[2\] is NaN"):
         arm.fk(np.array([0.0, 0.0, np.nan, 0.0]))
-    with pytest.raises(ValueError, match="expected an array of numbers"):
+    with pytest.raises(TypeError, match="q: expected an array of numbers, got str"):
         arm.fk("abc")
+    with pytest.raises(TypeError, match="q: expected real numbers, got dtype complex128"):
+        arm.fk(np.zeros(4) + 1j)
+    with pytest.raises(TypeError, match="expected real numbers"):
+        arm.fk(np.array(["0.1", "0.2", "0.3", "0.4"]))
     with pytest.raises(FileNotFoundError):
         imitate.Arm.from_urdf("/nonexistent/robot.urdf")

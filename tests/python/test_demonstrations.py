@@ -24,7 +24,7 @@ def test_the_sshape_csv_holds_the_raw_files_samples(shared_dir):
 def test_arrays_in_csv_out_and_back(tmp_path):
     rng = np.random.default_rng(3)
     pairs = [(np.linspace(0.0, 1.0, 11), rng.standard_normal((11, 3))) for _ in range(2)]
-    demos = imitate.Demonstrations(pairs, names=["a", "b", "c"])
+    demos = imitate.Demonstrations(tuple(pairs), names=("a", "b", "c"))
     path = tmp_path / "d.csv"
     imitate.write_demos(demos, path)
     back = imitate.read_demos(path)
@@ -64,6 +64,12 @@ def test_bad_input_raises_with_the_field_named(tmp_path):
         imitate.Demonstrations([])
     with pytest.raises(ValueError, match="increase strictly"):
         imitate.Demonstrations([(np.array([0.0, 0.2, 0.1, 0.3, 0.4]), np.zeros((5, 2)))])
+    with pytest.raises(TypeError, match="names: expected a sequence of 2 strings"):
+        imitate.Demonstrations([(t, np.zeros((5, 2)))], names="ab")
+    with pytest.raises(TypeError, match="names: expected strings, got int"):
+        imitate.Demonstrations([(t, np.zeros((5, 2)))], names=[1, 2])
+    with pytest.raises(TypeError, match="demos: expected a sequence"):
+        imitate.Demonstrations(42)
     with pytest.raises(FileNotFoundError, match="nowhere.csv"):
         imitate.read_demos(tmp_path / "nowhere.csv")
     bad = tmp_path / "bad.csv"

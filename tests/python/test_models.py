@@ -57,7 +57,7 @@ def test_gmr_equals_the_direct_formula(sshape_model, variance):
 
 def test_save_load_and_json_round_trip_exactly(sshape_model, tmp_path):
     path = tmp_path / "m.json"
-    sshape_model.save(str(path))
+    sshape_model.save(path)  # pathlib.Path or str
     back = imitate.Model.load(str(path))
     np.testing.assert_array_equal(back.means, sshape_model.means)
     np.testing.assert_array_equal(back.covariances, sshape_model.covariances)
@@ -66,7 +66,7 @@ def test_save_load_and_json_round_trip_exactly(sshape_model, tmp_path):
     assert again.names == sshape_model.names
 
 
-def test_learning_is_deterministic_and_checks_its_options(shared_dir):
+def test_learning_is_deterministic_and_checks_its_options():
     demos = imitate.synthetic_demos(count=4, seed=2)
     a, b = imitate.learn(demos, components=3), imitate.learn(demos, components=3)
     np.testing.assert_array_equal(a.means, b.means)

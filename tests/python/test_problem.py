@@ -182,3 +182,26 @@ def test_bad_input_raises_with_a_clear_message(paper_problem, tmp_path):
     bad.write_text('{"format": "imitate-problem/2"')
     with pytest.raises(ValueError, match="bad.json"):
         imitate.Problem.load(str(bad))
+
+
+def test_any_array_layout_and_numpy_scalars_give_the_same_numbers(paper_problem):
+    p = paper_problem
+    X = perturbed(p, 6, seed=3)
+    wide = np.zeros((6, 2 * p.parameter_count))
+    wide[:, ::2] = X  # a strided view
+    fortran = np.asfortranarray(X)
+    ref = p.evaluate_batch(X)["reward"]
+    np.testing.assert_array_equal(p.evaluate_batch(wide[:, ::2])["reward"], ref)
+    np.testing.assert_array_equal(p.evaluate_batch(fortran)["reward"], ref)
+    assert p.evaluate(wide[0, ::2]).reward == ref[0]
+    assert p.evaluate(list(X[1])).reward == ref[1]
+    assert p.evaluate(X[2].astype(np.float32)).reward == p.evaluate(
+        X[2].astype(np.float32).astype(np.float64)).reward
+    # NumPy scalars as options and start indices; arrays are not scalars.
+    a = imitate.Problem(start=np.int64(2), options={"settle_time": np.float32(0.5), "c1": np.float64(0.02)})
+    assert a.options["settle_time"] == "0.5" and a.options["c1"] == "0.02"
+    np.testing.assert_array_equal(a.start, imitate.Scene.builtin("paper").starts[1])
+    with pytest.raises(TypeError, match="settle_time: expected a bool, int, float or str, got an array"):
+        imitate.Problem(options={"settle_time": np.array(1.5)})
+    with pytest.raises(TypeError, match="expected real numbers"):
+        p.evaluate(p.initial_parameters.astype(complex))

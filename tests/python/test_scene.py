@@ -83,3 +83,27 @@ def test_bad_scenes_raise_naming_the_place(tmp_path):
         imitate.Scene.builtin("paper").check(np.zeros(7))
     with pytest.raises(TypeError):
         imitate.check(42, np.zeros(4))
+
+
+def test_a_problem_uses_the_scene_object_it_is_given(tmp_path, source_dir, monkeypatch):
+    # Read once: overwriting the file afterwards does not change the scene a Problem gets.
+    f = tmp_path / "s.yaml"
+    f.write_text(imitate.Scene.builtin("paper").yaml)
+    scene = imitate.Scene.load(f)
+    f.write_text(imitate.Scene.builtin("panda").yaml)
+    assert imitate.Problem(scene=scene).dim == scene.arm.dof == 4
+    # A built-in stays built in even when a file of that name is in the working directory.
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "paper").write_text(imitate.Scene.builtin("panda").yaml)
+    assert imitate.Problem(scene=imitate.Scene.builtin("paper")).dim == 4
+    # Text with a relative URDF path resolves against base_dir, in the Problem too.
+    urdf_dir = os.path.join(source_dir, "tests", "data")
+    text = "arm: {urdf: hoap3.urdf}\n" + "\n".join(
+        l for l in imitate.Scene.builtin("paper").yaml.splitlines() if not l.startswith(("arm:", "  base:", "  radii:")))
+    s2 = imitate.Scene.from_yaml(text, "mine.yaml", base_dir=urdf_dir)
+    assert s2.source == "mine.yaml" and s2.arm.dof == 4
+    assert imitate.Problem(scene=s2).dim == 4
+    # The scene a Problem reports can make the same Problem again.
+    p = imitate.Problem(scene="panda", start=2)
+    again = imitate.Problem(scene=p.scene, start=2)
+    assert again.evaluate(again.initial_parameters).reward == p.evaluate(p.initial_parameters).reward
