@@ -39,6 +39,17 @@ double JointLimits::factor(int i, double q, double direction) const {
   return smoothstep(room / margin);
 }
 
+double JointLimits::factor(int i, double q, double direction, double goal) const {
+  if (margin <= 0.0 || direction == 0.0) return 1.0;
+  const double limit = direction > 0.0 ? upper[i] : lower[i];
+  const double room = direction > 0.0 ? limit - q : q - limit;
+  // The goal's own room to that limit, when the goal is on the side being approached.
+  const double goal_room = direction > 0.0 ? limit - goal : goal - limit;
+  const double band = std::min(margin, std::max(goal_room, 0.0));
+  if (band <= 0.0) return 1.0;  // the goal sits at the limit: the clamp alone guards it
+  return smoothstep(room / band);
+}
+
 bool IkOptions::isValid(std::string* error) const {
   auto fail = [&](const char* m) {
     if (error) *error = m;

@@ -105,7 +105,7 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
       ws.cmd.setZero();
     }
     for (int i = 0; i < n; ++i) {
-      double qi = pos[i] + dt * limits_.factor(i, pos[i], ws.cmd[i]) * ws.cmd[i];
+      double qi = pos[i] + dt * limits_.factor(i, pos[i], ws.cmd[i], goal[i]) * ws.cmd[i];
       ws.next[i] = std::min(limits_.upper[i], std::max(limits_.lower[i], qi));
     }
     if (contact && contactStep(*contact, *contact_ws, pos, ws.next, k, stats) && stick)

@@ -341,6 +341,42 @@ TEST(JointLimits, FactorIsContinuousAndMonotoneInTheBand) {
   EXPECT_NEAR(l.factor(0, 2.0 - 0.125, +1.0), 0.5, 1e-12);  // smoothstep(1/2) = 1/2
 }
 
+// With a goal: a goal outside the band changes nothing; a goal inside it moves the start of the
+// band toward that limit to the goal itself (issue 17: the DS crawled toward goals in the band).
+TEST(JointLimits, AGoalOutsideTheBandLeavesTheFactorAlone) {
+  const JointLimits l = testLimits();
+  for (double goal : {-0.5, 0.0, 1.0, 1.74})
+    for (double q = -1.0; q <= 2.0; q += 0.01)
+      for (double dir : {-1.0, 1.0})
+        ASSERT_EQ(l.factor(0, q, dir, goal), l.factor(0, q, dir)) << q << " " << dir << " " << goal;
+}
+
+TEST(JointLimits, AGoalInTheBandIsReachedAtFullSpeed) {
+  const JointLimits l = testLimits();  // band 0.25 rad inside [-1, 2]
+  const double goal = 1.9;             // 0.1 rad below the upper limit
+  // Up to the goal, no slowing: the old factor was already < 1 from 1.75 on.
+  for (double q : {1.0, 1.76, 1.85, 1.9}) EXPECT_EQ(l.factor(0, q, +1.0, goal), 1.0) << q;
+  EXPECT_LT(l.factor(0, 1.85, +1.0), 0.7);  // smoothstep(0.6) = 0.648
+  // Beyond the goal, the smoothstep over [goal, limit]: 1/2 half way, 0 at the limit.
+  EXPECT_NEAR(l.factor(0, 1.95, +1.0, goal), 0.5, 1e-12);
+  EXPECT_EQ(l.factor(0, 2.0, +1.0, goal), 0.0);
+  // Continuous, at most 1.5 / 0.1 per rad.
+  double prev = 1.0;
+  for (double q = 1.5; q <= 2.0; q += 1e-4) {
+    const double f = l.factor(0, q, +1.0, goal);
+    ASSERT_LE(std::abs(f - prev), 15.0 * 1e-4 * 1.0001) << q;
+    ASSERT_LE(f, prev + 1e-15) << q;
+    prev = f;
+  }
+  // Near the lower limit, mirrored.
+  EXPECT_EQ(l.factor(0, -0.95, -1.0, -0.95), 1.0);
+  EXPECT_NEAR(l.factor(0, -0.975, -1.0, -0.95), 0.5, 1e-12);
+  // Moving away from the limit is never slowed, and a goal exactly at the limit leaves only the
+  // clamp.
+  EXPECT_EQ(l.factor(0, 1.99, -1.0, goal), 1.0);
+  EXPECT_EQ(l.factor(0, 1.99, +1.0, 2.0), 1.0);
+}
+
 TEST(JointLimits, UnboundedIsOneEverywhereAndContainsEverything) {
   const JointLimits l = JointLimits::unbounded(3);
   EXPECT_EQ(l.dim(), 3);

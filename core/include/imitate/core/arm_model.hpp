@@ -51,6 +51,11 @@ struct JointLimits {
   /// velocity): 1 outside the band, a smoothstep down to 0 at the limit being approached, and 1
   /// when moving away from it, so a joint at its limit can always come back.
   double factor(int i, double q, double direction) const;
+  /// As above, for a motion with a goal: when the goal lies inside the band of the limit being
+  /// approached, the band toward that limit starts at the goal instead (L = 1 up to the goal,
+  /// then the smoothstep down to 0 at the limit), so a goal near a limit is reached at the DS's
+  /// own speed instead of at a crawl. A goal outside the band changes nothing.
+  double factor(int i, double q, double direction, double goal) const;
 };
 
 /// Options of the damped-least-squares IK. Units: metres and radians.
