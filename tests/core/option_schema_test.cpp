@@ -168,6 +168,17 @@ TEST(OptionSchema, ValidateNamesTheField) {
   EXPECT_EQ(why, "demo: count > 5 needs on");
 }
 
+TEST(OptionSchema, HelpReplacesAnIncludedOptionsHelp) {
+  OptionTable<Inner> inner("inner");
+  inner.real("gain", &Inner::gain, OptionRange::atLeast(0.0), "", "shared help");
+  OptionTable<Demo> d("demo");
+  d.include(&Demo::inner, inner);
+  d.help("gain", "this struct's default, and why");
+  EXPECT_EQ(d.find("gain")->help, "this struct's default, and why");
+  EXPECT_EQ(inner.find("gain")->help, "shared help");  // the shared table keeps its own
+  EXPECT_THROW(d.help("nope", "x"), std::logic_error);
+}
+
 TEST(ProblemOptionTable, DefaultsAreValidAndEveryOptionRoundTrips) {
   const auto& t = problemOptionTable();
   const ProblemOptions defaults;

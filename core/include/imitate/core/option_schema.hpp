@@ -17,6 +17,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -255,6 +256,18 @@ class OptionTable {
     for (const auto& rule : sub.checks())
       checks_.push_back([ref, rule](const T& o) { return rule(ref(o)); });
     return *this;
+  }
+
+  /// Replaces the help of option `key` (e.g. one included from a shared table whose default
+  /// differs in this struct, so the reason for this default can stand beside it). Throws
+  /// std::logic_error for an unknown key.
+  OptionTable& help(const std::string& key, std::string text) {
+    for (auto& s : specs_)
+      if (s.name == key) {
+        s.help = std::move(text);
+        return *this;
+      }
+    throw std::logic_error("OptionTable " + owner_ + ": help for unknown option " + key);
   }
 
   const std::string& owner() const { return owner_; }
