@@ -153,7 +153,9 @@ const OptionTable<NloptOptions>& nloptOptionTable() {
     t.real("bound_radius", &NloptOptions::bound_radius, R::above(0.0), "rad/s",
            "Half-width of the box around the initial means");
     t.real("initial_step", &NloptOptions::initial_step, R::atLeast(0.0), "rad/s",
-           "NLopt's initial step, at most bound_radius / 2; 0: NLopt's own heuristic");
+           "NLopt's initial step, at most bound_radius / 2; 0: NLopt's own heuristic. Default "
+           "0.5: a quarter of the default box's width, the reference rule and NLopt's own choice "
+           "there (0.1 made COBYLA and Nelder-Mead converge against the plate from start 1)");
     t.real("init_perturbation", &NloptOptions::init_perturbation, R::atLeast(0.0), "rad/s",
            "Std of the seeded start perturbation; 0: none");
     t.real("xtol_rel", &NloptOptions::xtol_rel, R::atLeast(0.0), "",

@@ -226,9 +226,15 @@ TEST_P(NloptListed, ReachesTheKnownOptimumOfTheTestProblem) {
 
 // Without stopping at success (and without NLopt's own tolerances, which stop the simplex methods
 // early at the kink of |q_N - goal|), every listed algorithm gets close to the optimal reward.
+// The initial step is the former default 0.1 rad/s: this checks how close a run gets, and on this
+// kinked objective COBYLA and PRAXIS started with the default 0.5 (a quarter of the box, which
+// serves the first success on the scenes) end 12-75% and 0-34% below the optimal value over
+// seeds 1-8 (COBYLA stops ROUNDOFF_LIMITED after ~2,000 rollouts either way), against at most
+// 2.1% and 2.9% with 0.1; BOBYQA, Nelder-Mead and Sbplx end within 4% with either (seed 2 here).
 TEST_P(NloptListed, ApproachesTheOptimalRewardWhenRunOn) {
   const QuadraticCase& c = quadratic();
-  const NloptMethod m = method(GetParam(), {{"xtol_rel", "0"}, {"ftol_rel", "0"}});
+  const NloptMethod m =
+      method(GetParam(), {{"xtol_rel", "0"}, {"ftol_rel", "0"}, {"initial_step", "0.1"}});
   Budget b;
   b.max_trials = 20000;
   b.stop_at_success = false;

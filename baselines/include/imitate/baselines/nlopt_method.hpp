@@ -47,7 +47,13 @@ struct NloptOptions {
   std::string local = "LN_COBYLA";
   double bound_radius = 1.0;  ///< half-width of the box around the initial means [rad/s]
   /// NLopt's initial step [rad/s], at most bound_radius / 2; 0: NLopt's own heuristic.
-  double initial_step = 0.1;
+  /// Default 0.5: a quarter of the default box's width (2 bound_radius = 2 rad/s), the usual
+  /// rule for a bounded search (scipy's rhobeg, CMA-ES's sigma0) and what NLopt's own heuristic
+  /// picks in that box (0 gives the same runs there; it also follows a wider box). The cap makes
+  /// a narrower box a quarter of its own width. The former default 0.1 made COBYLA and
+  /// Nelder-Mead converge against the plate from start 1 (0/10, against 4/10 and 10/10 for
+  /// scipy's with 0.5: scripts/compare_reference_optimizers.py).
+  double initial_step = 0.5;
   double init_perturbation = 0.02;  ///< std of the seeded start perturbation [rad/s]; 0: none
   double xtol_rel = 1e-4;           ///< relative parameter tolerance (0 disables it)
   double xtol_abs = 0.0;            ///< absolute parameter tolerance [rad/s] (0 disables it)
