@@ -23,6 +23,15 @@ const OptionTable<PagmoOptions>& pagmoOptionTable() {
     using R = OptionRange;
     OptionTable<PagmoOptions> t("pagmo");
     t.include(&PagmoOptions::explore, explorationOptionTable());
+    // This struct's defaults differ from the shared table's (PI^BB, PoWER): say why here.
+    t.help("isotropic",
+           "sigma0 = sigma / box width (default, a quarter of the default box); false: the GMM's "
+           "covariances x exploration (0.15 rad/s RMS on the default scene, ~3.4x smaller)");
+    t.help(
+        "sigma",
+        "Isotropic initial step; default 0.5: a quarter of the default box's width (sigma0 "
+        "0.25, CMA-ES's usual rule and the reference CMA-ES's); bound_radius / 2 for another box");
+    t.help("exploration", "Scale of the GMM's conditional velocity covariances (isotropic=false)");
     t.real("bound_radius", &PagmoOptions::bound_radius, R::above(0.0), "rad/s",
            "Box: initial means +- radius");
     t.integer("population", &PagmoOptions::population, R::closed(0, 1e9), "",
@@ -126,7 +135,8 @@ Summary PagmoMethod::solve(const Problem& problem, const Budget& budget, Rng& rn
   udp.lb.assign(lo.data(), lo.data() + P);
   udp.ub.assign(hi.data(), hi.data() + P);
 
-  // Initial step relative to the box width (pagmo scales by ub - lb).
+  // Initial step relative to the box width (pagmo scales by ub - lb): by default isotropic,
+  // sigma 0.5 / width 2 = 0.25, a quarter of the box (pagmo_methods.hpp says why).
   const Eigen::MatrixXd cov = parameterCovariance(problem, options_.explore);
   const double rms_std = std::sqrt(cov.trace() / P);
   const double width = 2.0 * options_.bound_radius;

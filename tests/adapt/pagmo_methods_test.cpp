@@ -147,9 +147,11 @@ TEST(PagmoMethod, RestartsWhenPagmoStopsOnItsOwnAndKeepsTheBudget) {
     Budget budget;
     budget.max_trials = 1500;
     Rng rng(2);
-    // xNES shrinks its step more slowly than CMA-ES: a coarser xtol makes it stop within budget.
+    // xNES shrinks its step more slowly than CMA-ES: a coarser xtol makes it stop within budget
+    // (5e-2 since its default initial step is a quarter of the box, 3.3x the former GMM-based
+    // one here; with 1e-2, seeds 2 and 3 reach no restart in 1,500 trials).
     const Summary s =
-        method(algo, {{"xtol", algo == "cmaes" ? "1e-4" : "1e-2"}}).solve(*p, budget, rng);
+        method(algo, {{"xtol", algo == "cmaes" ? "1e-4" : "5e-2"}}).solve(*p, budget, rng);
     EXPECT_EQ(s.trials, 1500) << algo;
     EXPECT_EQ(s.status, Status::kBudgetExhausted) << algo;
     EXPECT_GT(s.properties.at("restarts"), 0.0) << algo;

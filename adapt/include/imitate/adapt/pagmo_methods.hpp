@@ -7,9 +7,10 @@
 // inside the fitness call and caught around evolve. The first trial evaluates the model's own
 // means; the initial population is `population` copies of it (no further evaluations), so both
 // algorithms start their search distribution at those means. The initial step: pagmo scales
-// its sampling by the box width w = 2 bound_radius, so sigma0 = s / w with s = exploration x the
-// RMS std of the default exploration covariance (parameter_exploration.hpp), or sigma / w when
-// isotropic, clamped to [1e-6, 1]. Without force_bounds the box only sets that scale (samples may
+// its sampling by the box width w = 2 bound_radius, so sigma0 = sigma / w when isotropic (the
+// default: sigma 0.5 rad/s, sigma0 = 0.25, a quarter of the default box), or s / w with s =
+// exploration x the RMS std of the GMM's exploration covariance (parameter_exploration.hpp)
+// when not, clamped to [1e-6, 1]. Without force_bounds the box only sets that scale (samples may
 // leave it). When pagmo stops on its own (xtol), the run restarts from the best point found with
 // fresh seeds (the budget still counts every evaluation); it ends with Status::kConverged only if
 // a restart evaluates nothing. Seeds (population and algorithm, per restart) come from the run's
@@ -29,9 +30,15 @@ namespace imitate {
 
 struct PagmoOptions {
   std::string algorithm = "cmaes";  ///< cmaes | xnes (set by the name, not an option key)
-  /// Initial step (see above). Tuned on the default scene (starts 3, 9, 16; seeds 1-12): 1.5 ->
-  /// median ~35 / 12 / 2.5 trials with a smaller deviation than NAC; 1 -> ~67 at start 3.
-  ExplorationOptions explore{1.5, false, 0.1};
+  /// Initial step (see above). Default isotropic with sigma 0.5 rad/s: sigma0 = 0.25, a quarter
+  /// of the default box's width (2 bound_radius = 2 rad/s), CMA-ES's usual rule and the
+  /// reference CMA-ES's setting in scripts/compare_reference_optimizers.py (pagmo's own default
+  /// sigma0 is 0.5, half the box). For another bound_radius, sigma = bound_radius / 2 keeps the
+  /// rule. isotropic=false is the former default: exploration 1.5 x the RMS std of the GMM's
+  /// covariances, 0.15 rad/s on the default scene (sigma0 0.073, ~3.4x smaller), which took a
+  /// median of 58 evaluations to success at start 1 against 11 for the reference CMA-ES; 1.5 was
+  /// tuned there (starts 3, 9, 16; seeds 1-12: median ~35 / 12 / 2.5 trials; 1 -> ~67 at 3).
+  ExplorationOptions explore{1.5, true, 0.5};
   double bound_radius = 1.0;  ///< box: initial means +- radius [rad/s] (> 0)
   int population = 0;         ///< individuals per generation; 0: 4 + floor(3 ln P) (>= 5)
   bool force_bounds = false;  ///< clip samples into the box (pagmo's force_bounds)
