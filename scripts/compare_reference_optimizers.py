@@ -34,7 +34,9 @@ when pagmo reaches its xtol; that is its documented behaviour).
 Ours: `imitate adapt --method M --start-index S --seed k --budget CAP`, field
 first_success_trial (-1: no success), with the project's defaults; --ours-set ALG=key=value
 (repeatable) passes `--set key=value` to that algorithm's runs, to try other settings, e.g.
---ours-set COBYLA=initial_step=0.5 --ours-set CMA-ES=isotropic=true --ours-set CMA-ES=sigma=0.5.
+the defaults before they were scaled to the box (README, Baseline defaults):
+--ours-set COBYLA=initial_step=0.1 --ours-set Nelder-Mead=initial_step=0.1
+--ours-set CMA-ES=isotropic=false.
 
 The table: per start and algorithm, the median evaluations to success with failures counted at
 the cap, and the success count, for the reference and ours, and ours / reference.
