@@ -2,12 +2,12 @@
 // clear errors with a non-zero exit for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 
@@ -181,12 +181,21 @@ TEST(Cli, NumberFlagsOutOfRangeSayTheIntervalBriefly) {
       {"experiment --out " + tmp + "/e --jobs 2000",
        "--jobs: expected an integer in [0, 1024], got '2000'"},
   };
-  const std::regex long_number("[0-9]{7,}");
+  // The longest run of digits in a text (no std::regex: GCC 12's <regex> trips
+  // -Wmaybe-uninitialized under the asan preset's -Werror).
+  auto longestDigitRun = [](const std::string& text) {
+    size_t longest = 0, run = 0;
+    for (const char ch : text) {
+      run = (ch >= '0' && ch <= '9') ? run + 1 : 0;
+      longest = std::max(longest, run);
+    }
+    return longest;
+  };
   for (const auto& c : cases) {
     const Result r = run(c.args);
     EXPECT_NE(r.code, 0) << c.args;
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << c.args << "\nstderr: " << r.err;
-    EXPECT_FALSE(std::regex_search(r.err, long_number)) << c.args << "\nstderr: " << r.err;
+    EXPECT_LT(longestDigitRun(r.err), 7u) << c.args << "\nstderr: " << r.err;
     EXPECT_LT(r.err.size(), 200u) << c.args << "\nstderr: " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args << " printed: " << r.out;
   }
