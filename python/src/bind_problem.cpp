@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <thread>
 
 #include "bindings.hpp"
@@ -82,9 +80,7 @@ PyProblem makeProblem(const py::object& scene, const py::object& model, const py
     s.scene_dir = ps.dir;
   } else if (py::isinstance<py::str>(scene)) {
     s.scene_path = scene.cast<std::string>();
-    const auto names = Scene::builtinNames();
-    if (std::find(names.begin(), names.end(), s.scene_path) == names.end())
-      requireFile(s.scene_path, "scene file");
+    if (!isBuiltinSceneName(s.scene_path)) requireFile(s.scene_path, "scene file");
   } else if (!scene.is_none()) {
     throw py::type_error("scene: expected an imitate.Scene, a path, a built-in name or a dict");
   }
@@ -238,30 +234,19 @@ void bindProblem(py::module_& m) {
       .def_property_readonly(
           "options", [](const PyProblem& p) { return problemSetupOptionTable().toMap(p.setup); },
           "every problem option as text")
-      .def_property_readonly("scene",
-                             [](const PyProblem& p) -> py::object {
-                               if (!p.resolved.scene) return py::none();
-                               if (!p.setup.scene_yaml.empty())
-                                 return py::cast(PyScene{p.resolved.scene, p.setup.scene_yaml,
-                                                         p.setup.scene_dir, "<problem>"});
-                               // A path or built-in name: its text now (the scene itself is the one
-                               // resolved).
-                               const std::string path =
-                                   p.setup.scene_path.empty() ? "paper" : p.setup.scene_path;
-                               const auto names = Scene::builtinNames();
-                               std::string yaml, dir = std::filesystem::current_path().string();
-                               if (std::find(names.begin(), names.end(), path) != names.end() &&
-                                   !std::filesystem::exists(path)) {
-                                 yaml = Scene::builtinYaml(path);
-                               } else {
-                                 std::ifstream in(path);
-                                 std::stringstream text;
-                                 text << in.rdbuf();
-                                 yaml = text.str();
-                                 dir = std::filesystem::absolute(path).parent_path().string();
-                               }
-                               return py::cast(PyScene{p.resolved.scene, yaml, dir, path});
-                             })
+      .def_property_readonly(
+          "scene",
+          [](const PyProblem& p) -> py::object {
+            if (!p.resolved.scene) return py::none();
+            if (!p.setup.scene_yaml.empty())
+              return py::cast(
+                  PyScene{p.resolved.scene, p.setup.scene_yaml, p.setup.scene_dir, "<problem>"});
+            // A path or built-in name: its text now (the scene itself is the one
+            // resolved).
+            PyScene s = sceneSource(p.setup.scene_path.empty() ? "paper" : p.setup.scene_path);
+            s.scene = p.resolved.scene;
+            return py::cast(s);
+          })
       .def_property_readonly("model",
                              [](const PyProblem& p) {
                                // The holder must be non-const for pybind11; Model has no mutating

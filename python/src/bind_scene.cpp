@@ -3,6 +3,7 @@
 
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,6 +30,23 @@ py::object jsonLoads(const std::string& text) {
 
 }  // namespace
 
+bool isBuiltinSceneName(const std::string& path) {
+  const auto names = Scene::builtinNames();
+  return std::find(names.begin(), names.end(), path) != names.end() &&
+         !std::filesystem::exists(path);
+}
+
+PyScene sceneSource(const std::string& path) {
+  if (isBuiltinSceneName(path))
+    return PyScene{nullptr, Scene::builtinYaml(path), std::filesystem::current_path().string(),
+                   path};
+  requireFile(path, "scene file");
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return PyScene{nullptr, text.str(), std::filesystem::absolute(path).parent_path().string(), path};
+}
+
 void bindScene(py::module_& m) {
   py::class_<PyScene>(m, "Scene",
                       "A scene: the arm, the task (box, target, starts) and the obstacles. "
@@ -37,14 +55,10 @@ void bindScene(py::module_& m) {
       .def_static(
           "load",
           [](const std::filesystem::path& path) {
-            const std::string file = path.string();
-            requireFile(file, "scene file");
-            std::ifstream in(file);
-            std::stringstream text;
-            text << in.rdbuf();
-            const std::string dir = std::filesystem::absolute(path).parent_path().string();
-            return PyScene{std::make_shared<const Scene>(parseScene(text.str(), file, dir)),
-                           text.str(), dir, file};
+            requireFile(path.string(), "scene file");
+            PyScene s = sceneSource(path.string());
+            s.scene = std::make_shared<const Scene>(parseScene(s.yaml, s.source, s.dir));
+            return s;
           },
           py::arg("path"), "Reads and validates a scene YAML file.")
       .def_static(

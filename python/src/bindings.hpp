@@ -26,6 +26,12 @@ struct PyScene {
   std::string source;  ///< the file, the built-in name, or what from_yaml was told
 };
 
+/// resolveScene's rule: `path` names a built-in scene and no file of that name exists.
+bool isBuiltinSceneName(const std::string& path);
+/// The text, directory and source of a scene file or built-in name as PyScene holds them, the
+/// file read once (requireFile first); `scene` is left unset.
+PyScene sceneSource(const std::string& path);
+
 void bindCore(py::module_& m);         // demonstrations, models, GMR, arms
 void bindScene(py::module_& m);        // scenes, posture checks
 void bindProblem(py::module_& m);      // problems, rollouts, methods, solve
