@@ -216,14 +216,19 @@ class Stepper {
     return std::clamp(s, 0.0, 1.0);
   }
 
-  // First colliding sample after `lo` up to `tail` (from where the sweep is certified free), at
-  // most `sweep_resolution` of point motion apart; -1 when none collides. `lo` is advanced to
-  // the last free sample.
+  // First colliding sample after `lo` (up to which the step is known free) and before `tail`
+  // (from where it is certified free), -1 when none collides. The samples lie on the step's fixed
+  // grid s = m ds, ds = sweep_resolution of point motion: every grid point outside (lo, tail) is
+  // known free, so the first colliding one, and with it where a block stops the arm, does not
+  // depend on how much of the step the clearance cache certified. `lo` becomes the last grid
+  // point known free (for the bisection that locates the contact).
   double sweep(const Eigen::Ref<const Eigen::VectorXd>& from,
                const Eigen::Ref<const Eigen::VectorXd>& to, double bmax, double tail, double& lo) {
     const double ds = o_.sweep_resolution / bmax;
-    while (lo + ds < tail) {
-      const double s = lo + ds;
+    double m = std::floor(lo / ds);
+    lo = m * ds;
+    for (m += 1.0; m * ds < tail; m += 1.0) {
+      const double s = m * ds;
       if (collidesAt(from, to, s)) return s;
       lo = s;
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "imitate/core/error.hpp"
 #include "imitate/core/problem_option_table.hpp"
@@ -178,6 +179,20 @@ void Problem::finish(const DsRunStats& stats, ProblemWorkspace& ws) const {
       r.hand.col(k) = ws.arm->points.col(arm_->dof());
     }
   }
+}
+
+double Problem::exactMinClearance(const Trajectory& traj) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (!contact_) return best;
+  checkSize("Problem::exactMinClearance postures", dim(), traj.q.rows());
+  auto ws = contact_->makeWorkspace();
+  Eigen::VectorXd c(contact_->linkCount());
+  for (int k = 0; k < traj.q.cols(); ++k) {
+    // Exact below the running minimum, which is all the minimum needs.
+    contact_->linkClearances(*ws, traj.q.col(k), best, true, c);
+    if (c.size()) best = std::min(best, c.minCoeff());
+  }
+  return best;
 }
 
 Eigen::Matrix3Xd Problem::handPath(const Trajectory& traj) const {

@@ -33,7 +33,9 @@ std::string cellRecord(const CellInfo& info, const Summary& s, const Problem& pr
   if (s.final_rollout) {
     const Rollout& r = *s.final_rollout;
     j["final_distance"] = r.final_distance;
-    j["min_clearance"] = finite(r.min_clearance);
+    // Exact, from the postures: the rollout's own value is a cache-dependent lower bound above
+    // the contact model's exact band.
+    j["min_clearance"] = finite(problem.exactMinClearance(r.traj));
     j["collided"] = r.collided;
     j["reward"] = r.reward.total;
     j["reward_parts"] = r.reward.labelled();

@@ -119,6 +119,11 @@ class Problem {
 
   /// Hand path of a trajectory (needs an arm).
   Eigen::Matrix3Xd handPath(const Trajectory& traj) const;
+  /// The exact smallest signed clearance over a trajectory's postures [m] (+inf without a
+  /// contact model). Rollout::min_clearance is exact only below the contact model's exact band
+  /// and elsewhere a lower bound that depends on how the model cached clearances; this one
+  /// depends on the postures alone (records use it). Allocates a workspace.
+  double exactMinClearance(const Trajectory& traj) const;
 
  private:
   void finish(const DsRunStats& stats, ProblemWorkspace& ws) const;
