@@ -253,10 +253,23 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
           lever > 0.0 && a.joints()[j].type == JointType::kRevolute ? lever + extra : lever;
     }
   }
-  // Two links' distance changes by at most the sum of their displacements.
-  for (int p = 0; p < np; ++p)
-    impl->lever.row(nl + p) =
-        impl->lever.row(impl->self[p].first) + impl->lever.row(impl->self[p].second);
+  // Two links' distance changes by at most their relative displacement. A joint that moves both
+  // links (one proximal to both bodies: on a serial chain, joint j moves body b iff j <= b)
+  // moves them as one rigid body and leaves their distance alone; a joint that moves one of them
+  // moves it relative to the other by at most that link's lever (a rotation about the joint's
+  // axis preserves distances in every frame, so the world-frame lever bounds it in the other
+  // link's frame too). For the Panda this drops the shoulder joints, whose levers are the arm's
+  // whole reach, from most pairs' rows.
+  for (int p = 0; p < np; ++p) {
+    const int f = impl->self[p].first, s = impl->self[p].second;
+    const int bf = impl->links[f].body, bs = impl->links[s].body;
+    for (int j = 0; j < n; ++j) {
+      const bool moves_f = j <= bf, moves_s = j <= bs;
+      impl->lever(nl + p, j) = moves_f == moves_s ? 0.0
+                               : moves_s          ? impl->lever(s, j)
+                                                  : impl->lever(f, j);
+    }
+  }
 
   for (const auto& o : impl->obstacles) {
     Impl::Obs d;
@@ -341,6 +354,7 @@ struct CollisionWorkspace::Impl {
         a(world->links.size()),
         b(world->links.size()),
         ready(world->links.size(), 0),
+        prepared_q(world->arm.dof()),
         bounds(world->obs.size()) {
     for (const auto& l : world->links)
       links.push_back(std::make_unique<fcl::CollisionObjectd>(l.geometry));
@@ -361,7 +375,15 @@ struct CollisionWorkspace::Impl {
   // Forward kinematics and the link segments of posture q; FCL transforms are set lazily.
   void prepare(const Eigen::Ref<const Eigen::VectorXd>& q) {
     checkSize("CollisionWorld query q", world->arm.dof(), q.size());
+    // The same posture again (a refresh's clearances, then its lever arms): all is current.
+    if (prepared) {
+      bool same = true;
+      for (int j = 0; j < q.size() && same; ++j) same = q[j] == prepared_q[j];
+      if (same) return;
+    }
     world->arm.forwardKinematics(q, arm);
+    prepared_q = q;
+    prepared = true;
     for (size_t i = 0; i < a.size(); ++i) {
       const CollisionWorld::Impl::Link& l = world->links[i];
       const Eigen::Isometry3d& frame = l.body < 0 ? world->arm.base() : arm.frames[l.body];
@@ -588,6 +610,8 @@ struct CollisionWorkspace::Impl {
   ArmData arm;
   std::vector<Eigen::Vector3d> a, b;  // link segment ends [m, world]
   std::vector<char> ready;            // FCL transform of link i is current
+  bool prepared = false;              // arm, a, b are of posture prepared_q
+  Eigen::VectorXd prepared_q;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> links;
   Eigen::VectorXd bounds;  // one link's bound per obstacle
   fcl::DistanceRequestd dreq, dreq_signed;
@@ -699,6 +723,48 @@ void CollisionWorld::linkClearances(const Eigen::Ref<const Eigen::VectorXd>& q,
   checkSize("CollisionWorld::linkClearances out", clearanceCount(), out.size());
   out.setConstant(-kInf);
   refineClearances(q, ws, horizon, penetration_depth, out, options);
+}
+
+void CollisionWorld::postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q,
+                                   CollisionWorkspace& ws, Eigen::Ref<Eigen::MatrixXd> out) const {
+  CollisionWorkspace::Impl& w = *ws.impl_;
+  checkWorkspace(impl_.get(), w);
+  const int n = arm().dof(), nl = linkCount(), nc = clearanceCount();
+  checkSize("CollisionWorld::postureLevers rows", nc, out.rows());
+  checkSize("CollisionWorld::postureLevers cols", n, out.cols());
+  w.prepare(q);
+  constexpr int kMaxJoints = 32;
+  checkArgument(n <= kMaxJoints, "CollisionWorld::postureLevers: at most 32 joints");
+  Eigen::Vector3d origin[kMaxJoints], axis[kMaxJoints];
+  for (int j = 0; j < n; ++j) {
+    origin[j] = w.arm.frames[j].translation();
+    axis[j] = w.arm.frames[j].linear() * impl_->arm.joints()[j].axis;
+  }
+  out.topRows(nl).setZero();
+  for (int i = 0; i < nl; ++i) {
+    const Impl::Link& l = impl_->links[i];
+    const double extra = l.general ? l.radius : 0.0;
+    for (int j = 0; j <= l.body && j < n; ++j) {
+      if (impl_->arm.joints()[j].type == JointType::kPrismatic) {
+        out(i, j) = 1.0;
+        continue;
+      }
+      // The distance from a line is convex along a segment: the core's largest is at an end.
+      const Eigen::Vector3d da = w.a[i] - origin[j], db = w.b[i] - origin[j];
+      const double pa = da.dot(axis[j]), pb = db.dot(axis[j]);
+      const double r2 = std::max(da.squaredNorm() - pa * pa, db.squaredNorm() - pb * pb);
+      out(i, j) = std::sqrt(std::max(r2, 0.0)) + extra;
+    }
+  }
+  const int np = nc - nl;
+  for (int p = 0; p < np; ++p) {
+    const int f = impl_->self[p].first, s = impl_->self[p].second;
+    const int bf = impl_->links[f].body, bs = impl_->links[s].body;
+    for (int j = 0; j < n; ++j) {
+      const bool moves_f = j <= bf, moves_s = j <= bs;
+      out(nl + p, j) = moves_f == moves_s ? 0.0 : moves_s ? out(s, j) : out(f, j);
+    }
+  }
 }
 
 void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q,

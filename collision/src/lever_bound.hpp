@@ -57,6 +57,43 @@ inline void linkDisplacements(const Eigen::MatrixXd& lever,
   }
 }
 
+/// out[i] = sum_j M(i, j) w[j] for rows i < first_rows (all rows when first_rows < 0), two rows
+/// at a time with the accumulators in registers; the joint order of linkDisplacement, so
+/// bit-identical to a plain loop. Allocation-free.
+inline void leverSums(const Eigen::MatrixXd& m, const double* w, Eigen::Ref<Eigen::VectorXd> out,
+                      Eigen::Index first_rows = -1) {
+  const Eigen::Index stride = m.rows(), cols = m.cols();
+  const Eigen::Index rows = first_rows >= 0 ? std::min(first_rows, stride) : stride;
+  const double* data = m.data();
+  Eigen::Index i = 0;
+  for (; i + 1 < rows; i += 2) {
+    double a0 = 0.0, a1 = 0.0;
+    for (Eigen::Index j = 0; j < cols; ++j) {
+      const double* c = data + j * stride + i;
+      a0 += c[0] * w[j];
+      a1 += c[1] * w[j];
+    }
+    out[i] = a0;
+    out[i + 1] = a1;
+  }
+  if (i < rows) {
+    double a0 = 0.0;
+    for (Eigen::Index j = 0; j < cols; ++j) a0 += data[j * stride + i] * w[j];
+    out[i] = a0;
+  }
+}
+
+/// The second-order weights of the posture lever bound (CollisionWorld::postureLevers):
+/// w[k] = a[k] sum_{j < k} a[j], for joint moves a (>= 0), so that sum_k L(i, k) w[k] is the
+/// bound's term sum_j a_j sum_{k > j} L(i, k) a_k.
+inline void secondOrderWeights(const double* a, Eigen::Index n, double* w) {
+  double prefix = 0.0;
+  for (Eigen::Index k = 0; k < n; ++k) {
+    w[k] = a[k] * prefix;
+    prefix += a[k];
+  }
+}
+
 /// Largest point displacement of any link for the joint move between x and y [m] (0 without
 /// links).
 inline double displacementBound(const Eigen::MatrixXd& lever,

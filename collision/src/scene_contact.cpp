@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <typeinfo>
 
 #include "imitate/core/error.hpp"
 #include "lever_bound.hpp"
@@ -59,12 +60,18 @@ class SceneContactWorkspace final : public ContactWorkspace {
         n(w.arm().dof()),
         nl(w.clearanceCount()),
         links(w.linkCount()),
-        self_lever(n),
+        posture(nl, n),
+        first(n),
+        second(n),
+        a_to(n),
+        a_from(n),
+        a_max(n),
+        weights(n),
+        quad(nl),
         disp(nl),
         scratch(nl),
         e_to(nl),
         e_from(nl),
-        last_e(nl),
         last_to(n),
         q(n),
         cache_q(n),
@@ -73,26 +80,35 @@ class SceneContactWorkspace final : public ContactWorkspace {
         end_q(n) {
     cache_q.setZero();
     cache.setConstant(-kInf);
-    // Joint by joint, the largest lever of any self pair: one bound for all of them.
-    self_lever.setZero();
-    const Eigen::MatrixXd& lever = w.leverArms();
-    for (int p = links; p < nl; ++p) self_lever = self_lever.cwiseMax(lever.row(p).transpose());
+    posture.setZero();
+    first.setZero();
+    second.setZero();
   }
 
   const CollisionWorld* world;
   CollisionWorkspace cw;
   int n, nl;
-  // Clearance entries 0..links-1 are the links; links..nl-1 the self pairs, which the per-step
-  // certificate checks together: their smallest cached value against self_lever's bound.
+  // Clearance entries 0..links-1 are the links; links..nl-1 the self pairs.
   int links;
-  Eigen::VectorXd self_lever;
-  double self_min = -kInf;   // smallest cached self-pair value (at cache_q)
-  double last_self_e = 0.0;  // self_lever's displacement from cache_q to last_to
-  Eigen::VectorXd disp;      // per link: largest point displacement over the whole step [m]
-  Eigen::VectorXd scratch;   // per link clearances of a sweep sample
-  // Per link: largest point displacement from the cache posture to this step's `to`, and to
-  // `last_to` (the last step's end) when `have_last`, so a continuing step reuses it.
-  Eigen::VectorXd e_to, e_from, last_e;
+  // The posture lever arms at cache_q (CollisionWorld::postureLevers): a move a = |q - cache_q|
+  // changes entry i by at most posture.row(i) a + lever.row(i) secondOrderWeights(a).
+  Eigen::MatrixXd posture;
+  // The same bound over every entry at once, each entry's terms divided by its room
+  // cache[i] - certify_margin (> 0 when `normalised`) and the largest taken joint by joint:
+  // first a + second secondOrderWeights(a) < 1 proves every entry free. One row instead of one
+  // per entry, so a certified step costs O(n); room_min is the smallest room.
+  Eigen::VectorXd first, second;
+  bool normalised = false;
+  double room_min = 0.0;
+  double last_s = 0.0;                           // first's term from cache_q to last_to
+  Eigen::VectorXd a_to, a_from, a_max, weights;  // per joint: |to - cache_q|, |from - cache_q|
+  Eigen::VectorXd quad;                          // per entry: the second-order term
+  Eigen::VectorXd disp;     // per link: largest point displacement over the whole step [m]
+  Eigen::VectorXd scratch;  // per link clearances of a sweep sample
+  // Per entry: the first-order posture bound from the cache posture to this step's `to` and
+  // `from` (the per-entry check when the normalised one fails).
+  Eigen::VectorXd e_to, e_from;
+  // The last step's end, when `have_last`: a step that continues from it reuses last_s.
   Eigen::VectorXd last_to;
   bool have_last = false;
   Eigen::VectorXd q;  // a sub-posture of the sweep
@@ -132,10 +148,12 @@ std::unique_ptr<ContactWorkspace> SceneContactModel::makeWorkspace() const {
 namespace {
 
 SceneContactWorkspace& cast(ContactWorkspace& base, const CollisionWorld* world) {
-  auto* ws = dynamic_cast<SceneContactWorkspace*>(&base);
-  checkArgument(ws != nullptr && ws->world == world,
+  // The class is final, so comparing the dynamic type is enough (and cheaper than a
+  // dynamic_cast on every step).
+  checkArgument(typeid(base) == typeid(SceneContactWorkspace) &&
+                    static_cast<SceneContactWorkspace&>(base).world == world,
                 "SceneContactModel: the workspace was not made by a model of this world");
-  return *ws;
+  return static_cast<SceneContactWorkspace&>(base);
 }
 
 // The step logic, with the model's world and options at hand.
@@ -150,21 +168,43 @@ class Stepper {
   double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth) {
     ++ws_.counters.refreshes;
     if (ws_.cache_valid) {
-      detail::linkDisplacements(lever_, q, ws_.cache_q, ws_.e_from);
-      ws_.cache -= ws_.e_from;
+      // The old cache moved to q by the posture bound at the old cache posture.
+      for (int j = 0; j < ws_.n; ++j) ws_.a_from[j] = std::abs(q[j] - ws_.cache_q[j]);
+      detail::secondOrderWeights(ws_.a_from.data(), ws_.n, ws_.weights.data());
+      detail::leverSums(ws_.posture, ws_.a_from.data(), ws_.e_from);
+      detail::leverSums(lever_, ws_.weights.data(), ws_.scratch);
+      ws_.cache -= ws_.e_from + ws_.scratch;
     } else {
       ws_.cache.setConstant(-kInf);
     }
     world_.refineClearances(q, ws_.cw, horizon, depth, ws_.cache, query_);
-    ws_.self_min = ws_.nl > ws_.links ? ws_.cache.tail(ws_.nl - ws_.links).minCoeff() : kInf;
-    ws_.last_self_e = 0.0;
+    world_.postureLevers(q, ws_.cw, ws_.posture);
+    normalise();
     ws_.cache_q = q;
     ws_.cache_valid = true;
     ws_.last_to = q;  // the next step most likely starts here, at no distance from the cache
-    ws_.last_e.setZero();
+    ws_.last_s = 0.0;
     ws_.have_last = true;
     return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
   }
+  // The normalised one-row certificate of the fresh cache (see the workspace).
+  void normalise() {
+    ws_.first.setZero();
+    ws_.second.setZero();
+    ws_.room_min = kInf;
+    for (int i = 0; i < ws_.nl; ++i) {
+      const double room = ws_.cache[i] - o_.certify_margin;
+      ws_.room_min = std::min(ws_.room_min, room);
+      if (!(room > 0.0)) break;
+      const double inv = 1.0 / room;
+      for (int j = 0; j < ws_.n; ++j) {
+        ws_.first[j] = std::max(ws_.first[j], ws_.posture(i, j) * inv);
+        ws_.second[j] = std::max(ws_.second[j], lever_(i, j) * inv);
+      }
+    }
+    ws_.normalised = ws_.nl > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
+  }
+
   // Links closer than this get exact values at a refresh. Above twice the certificate margin,
   // so that whether a posture is free is always decided on exact values.
   double horizon(double bmax) const {
@@ -263,39 +303,54 @@ double SceneContactModel::step(ContactWorkspace& base,
   ++ws.counters.steps;
   info = StepContact{};
 
-  // (1) The cached clearance proves the whole sweep free: the lever bound is convex along the
-  // segment, so its largest value relative to the cache posture is at `from` or `to`. This is
-  // the common case and costs a few dozen multiplications.
+  // (1) The cached clearance proves the whole sweep free. The posture bound (see
+  // CollisionWorld::postureLevers) is first order at either end (convex along the segment, so its
+  // largest is at an end) plus a second-order term taken at the joints' largest moves over the
+  // segment (each |q_j - cache_q_j| is largest at an end, and the term grows with each). First
+  // the normalised one-row form, a few multiplications per joint; if it fails, entry by entry,
+  // before a refresh. This is the common case.
   if (ws.cache_valid) {
-    // The links one by one; the self pairs (if any) together, by the smallest cached pair
-    // value and the largest pair lever, a weaker bound that is cheap and, pairs being far apart
-    // in most postures, almost always enough.
     const bool continuing = ws.have_last && same(from, ws.last_to);
-    double worst = kInf, at_to = kInf;
-    if (!continuing) detail::linkDisplacements(lever, from, ws.cache_q, ws.e_from, ws.links);
-    detail::linkDisplacements(lever, to, ws.cache_q, ws.e_to, ws.links);
-    const Eigen::VectorXd& e_from = continuing ? ws.last_e : ws.e_from;
-    for (int i = 0; i < ws.links; ++i) {
-      worst = std::min(worst, ws.cache[i] - std::max(e_from[i], ws.e_to[i]));
-      at_to = std::min(at_to, ws.cache[i] - ws.e_to[i]);
+    for (int j = 0; j < ws.n; ++j) {
+      ws.a_to[j] = std::abs(to[j] - ws.cache_q[j]);
+      ws.a_from[j] = std::abs(from[j] - ws.cache_q[j]);
+      ws.a_max[j] = std::max(ws.a_to[j], ws.a_from[j]);
     }
-    double self_to = 0.0;
-    if (ws.nl > ws.links) {
-      double self_from = continuing ? ws.last_self_e : 0.0;
+    detail::secondOrderWeights(ws.a_max.data(), ws.n, ws.weights.data());
+    bool free = false;
+    double at_to = -kInf, s_to = kInf;
+    if (ws.normalised) {
+      double s_from = continuing ? ws.last_s : 0.0, quad = 0.0;
+      s_to = 0.0;
       for (int j = 0; j < ws.n; ++j) {
-        self_to += ws.self_lever[j] * std::abs(to[j] - ws.cache_q[j]);
-        if (!continuing) self_from += ws.self_lever[j] * std::abs(from[j] - ws.cache_q[j]);
+        s_to += ws.first[j] * ws.a_to[j];
+        if (!continuing) s_from += ws.first[j] * ws.a_from[j];
+        quad += ws.second[j] * ws.weights[j];
       }
-      worst = std::min(worst, ws.self_min - std::max(self_from, self_to));
-      at_to = std::min(at_to, ws.self_min - self_to);
+      free = std::max(s_from, s_to) + quad < 1.0;
+      // Entry i's clearance at `to` is >= cache[i] - (s_to + quad) room_i = margin + (1 - s_to -
+      // quad) room_i.
+      if (free) at_to = margin + (1.0 - (s_to + quad)) * ws.room_min;
     }
-    if (worst > margin) {
+    if (!free) {
+      detail::leverSums(ws.posture, ws.a_from.data(), ws.e_from);
+      detail::leverSums(ws.posture, ws.a_to.data(), ws.e_to);
+      detail::leverSums(lever, ws.weights.data(), ws.quad);
+      double worst = kInf;
+      at_to = kInf;
+      for (int i = 0; i < ws.nl; ++i) {
+        worst = std::min(worst, ws.cache[i] - std::max(ws.e_from[i], ws.e_to[i]) - ws.quad[i]);
+        at_to = std::min(at_to, ws.cache[i] - ws.e_to[i] - ws.quad[i]);
+      }
+      free = worst > margin;
+      if (free && !ws.normalised) s_to = kInf;  // no one-row form to continue with
+    }
+    if (free) {
       ++ws.counters.certified;
       st.endFree(to);
       ws.last_to = to;
-      ws.last_e.head(ws.links) = ws.e_to.head(ws.links);
-      ws.last_self_e = self_to;
-      ws.have_last = true;
+      ws.last_s = s_to;
+      ws.have_last = ws.normalised;
       if (at_to >= options_.exact_band) {
         info.clearance = at_to;
       } else {

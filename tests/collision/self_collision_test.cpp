@@ -8,6 +8,8 @@
 // cylinder on moving bodies.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -576,17 +578,26 @@ TEST(SelfCollisionTest, LeverArmsBoundEveryShapePointAndEverySelfDistance) {
   EXPECT_EQ(lever.row(kPedestal).norm(), 0.0);  // on the base
   EXPECT_EQ(lever(kSlider, 2), 1.0);            // the slide moves the slider one for one
   EXPECT_EQ(lever(kColumn, 1), 0.0);            // the pitch does not move the column
+  // A pair's row: the moved link's lever for a joint that moves one of the two, else 0.
+  int relative = 0;
   for (int p = 0; p < w.selfPairCount(); ++p) {
     const auto [i, k] = g.self_pairs[p];
-    EXPECT_EQ(lever.row(nl + p), lever.row(i) + lever.row(k)) << p;
+    for (int j = 0; j < arm.dof(); ++j) {
+      const bool mi = lever(i, j) > 0.0, mk = lever(k, j) > 0.0;
+      const double expected = mi == mk ? 0.0 : mi ? lever(i, j) : lever(k, j);
+      EXPECT_EQ(lever(nl + p, j), expected) << p << " joint " << j;
+      relative += mi && mk;
+    }
   }
+  EXPECT_GT(relative, 0);  // some joints move both links of a pair, and drop out of its row
   Rng rng(62);
   std::vector<std::vector<Eigen::Vector3d>> pts;
   for (const auto& l : g.links) pts.push_back(shapePoints(l, rng));
   CollisionWorkspace ws(w);
   ArmData d0(arm), du(arm);
   DistanceResult r0, ru;
-  double tightest = 0.0;  // largest ratio of a box or cylinder point's motion to its bound
+  double tightest = 0.0;          // largest ratio of a box or cylinder point's motion to its bound
+  double tightest_posture = 0.0;  // largest ratio of any point's motion to its posture bound
   for (int t = 0; t < 1000; ++t) {
     const Eigen::VectorXd q0 = randomPosture(arm, rng);
     Eigen::VectorXd q1 = randomPosture(arm, rng);
@@ -596,34 +607,60 @@ TEST(SelfCollisionTest, LeverArmsBoundEveryShapePointAndEverySelfDistance) {
     const Eigen::VectorXd dq = (q1 - q0).cwiseAbs();
     arm.forwardKinematics(q0, d0);
     w.distance(q0, ws, r0);
+    // The posture bound at q0: sum_j dq_j (R(i, j) + sum_{k > j} L(i, k) dq_k).
+    Eigen::MatrixXd posture(w.clearanceCount(), arm.dof());
+    w.postureLevers(q0, ws, posture);
+    EXPECT_TRUE((posture.array() <= lever.array() + 1e-12).all()) << t;
+    auto postureBound = [&](int row, const Eigen::VectorXd& a) {
+      double b = 0.0;
+      for (int j = 0; j < arm.dof(); ++j) {
+        double r = posture(row, j);
+        for (int k = j + 1; k < arm.dof(); ++k) r += lever(row, k) * a[k];
+        b += a[j] * r;
+      }
+      return b;
+    };
     for (double u : {0.1, 0.5, 1.0}) {
       const Eigen::VectorXd qu = q0 + u * (q1 - q0);
       arm.forwardKinematics(qu, du);
       for (int i = 0; i < nl; ++i) {
         const LinkShape& l = g.links[i];
         const double bound = u * lever.row(i).dot(dq);
+        const double pbound = postureBound(i, u * dq);
         for (const auto& p : pts[i]) {
           const double moved =
               (bodyFrame(arm, du, l.body) * p - bodyFrame(arm, d0, l.body) * p).norm();
           ASSERT_LE(moved, bound + 1e-12) << t << " " << l.name << " u " << u;
+          ASSERT_LE(moved, pbound + 1e-12) << t << " " << l.name << " u " << u;
+          if (pbound > 0.0) tightest_posture = std::max(tightest_posture, moved / pbound);
           if (!l.isRound() && bound > 0.0) tightest = std::max(tightest, moved / bound);
         }
       }
       w.distance(qu, ws, ru);
       // A link's clearance and a self pair's distance change by at most their row's bound.
       for (int i = 0; i < nl; ++i) {
-        const double bound = u * lever.row(i).dot(dq);
-        ASSERT_LE(std::abs(ru.links[i].distance - r0.links[i].distance), bound + 1e-6)
-            << t << " " << g.links[i].name;
+        const double change = std::abs(ru.links[i].distance - r0.links[i].distance);
+        ASSERT_LE(change, u * lever.row(i).dot(dq) + 1e-6) << t << " " << g.links[i].name;
+        if (r0.links[i].distance > 0.0 && ru.links[i].distance > 0.0) {
+          ASSERT_LE(change, postureBound(i, u * dq) + 1e-6) << t << " " << g.links[i].name;
+        }
       }
       for (int p = 0; p < w.selfPairCount(); ++p) {
         const double bound = u * lever.row(nl + p).dot(dq);
-        ASSERT_LE(std::abs(ru.self[p].distance - r0.self[p].distance), bound + 1e-9)
-            << t << " " << w.clearanceName(nl + p) << " u " << u;
+        const double pbound = postureBound(nl + p, u * dq);
+        const double change = std::abs(ru.self[p].distance - r0.self[p].distance);
+        ASSERT_LE(change, bound + 1e-9) << t << " " << w.clearanceName(nl + p) << " u " << u;
+        // The posture bound is checked on separations (exact from GJK); EPA's depths of a deep
+        // cylinder overlap move by more than the shapes do, so the test keeps the static row there.
+        if (r0.self[p].distance > 0.0 && ru.self[p].distance > 0.0) {
+          ASSERT_LE(change, pbound + 1e-9) << t << " " << w.clearanceName(nl + p) << " u " << u;
+        }
       }
     }
   }
   EXPECT_GT(tightest, 0.5);  // the sampled points do come near the bound (0.86)
+  std::printf("tightest posture-bound ratio %.3f\n", tightest_posture);
+  EXPECT_GT(tightest_posture, 0.5);  // and near the posture bound
 }
 
 // Test 5: the clearance vector's self-pair entries.

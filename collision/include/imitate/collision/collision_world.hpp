@@ -144,8 +144,9 @@ class CollisionWorld {
   /// j's axis [m] (1 for a prismatic joint j; 0 when joint j does not move link i), so a
   /// joint-space straight move dq moves every such point by at most sum_j L(i, j) |dq_j|, and
   /// link i's signed distances change by at most as much (a round link's are its core's minus
-  /// its radius; its surface points may move further). A self pair's row is the sum of its two
-  /// links' rows: a bound on how much their distance can change.
+  /// its radius; its surface points may move further). A self pair's row bounds how much the
+  /// pair's distance can change: the lever of the link that joint j moves relative to the other
+  /// (0 for a joint that moves both links or neither).
   const Eigen::MatrixXd& leverArms() const;
   /// Upper bound on the displacement of any arm point (of a link's core, see leverArms) for the
   /// joint-space straight move from `from` to `to` (dim n, rad): max over the link rows i of
@@ -178,6 +179,17 @@ class CollisionWorld {
   void linkClearances(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
                       double horizon, bool penetration_depth, Eigen::Ref<Eigen::VectorXd> out,
                       const QueryOptions& options = {}) const;
+  /// Lever arms at posture q (dim n, rad), a tighter companion of leverArms(): a
+  /// clearanceCount() x n matrix R whose link entry (i, j) bounds the distance of every point of
+  /// link i's core (plus a box's or cylinder's bounding radius) from joint j's axis *at q* (1 for
+  /// a prismatic joint; 0 when joint j does not move the link), and whose self-pair rows follow
+  /// leverArms()' rule (the moved link's entry for a joint that moves one link of the pair, else
+  /// 0). For a joint-space straight move from q by dq, row i's points (or pair distance) move by
+  /// at most sum_j |dq_j| (R(i, j) + sum_{k > j} L(i, k) |dq_k|), L = leverArms(): joints beyond j
+  /// move a point by at most L(i, k) |dq_k| relative to joint j's axis, and joints before j move
+  /// both alike. Allocation-free.
+  void postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                     Eigen::Ref<Eigen::MatrixXd> out) const;
   /// As linkClearances, for the links whose known lower bound `bounds[i]` (at q, m) is below
   /// `horizon`; the others keep theirs (and when none is below, not even forward kinematics
   /// runs). The contact model refreshes its clearance cache with it.
