@@ -10,10 +10,29 @@ namespace imitate {
 
 bool DsOptions::isValid(std::string* error) const { return dsOptionTable().validate(*this, error); }
 
+DsOptions DsOptions::paper() {
+  DsOptions o;
+  o.dt = 0.02;
+  o.alpha = 8.0;
+  o.beta = 2.0;
+  o.horizon = DsHorizon::kFixed;
+  o.settle_time = 1.0;
+  return o;
+}
+
 void Trajectory::resize(int n, int steps) {
   t.resize(steps + 1);
   q.resize(n, steps + 1);
   dq.resize(n, steps + 1);
+}
+
+Trajectory Trajectory::leading(int steps) const {
+  checkArgument(steps >= 0 && steps <= this->steps(), "Trajectory::leading: steps out of range");
+  Trajectory out;
+  out.t = t.head(steps + 1);
+  out.q = q.leftCols(steps + 1);
+  out.dq = dq.leftCols(steps + 1);
+  return out;
 }
 
 DsWorkspace::DsWorkspace(int n, int steps) : vel(n), cmd(n), next(n) { traj.resize(n, steps); }
@@ -24,8 +43,9 @@ ModulatedDs::ModulatedDs(const DsOptions& options, JointLimits limits, double du
   checkArgument(options_.isValid(&why), why);
   checkArgument(duration_ > 0.0 && std::isfinite(duration_), "ModulatedDs: duration must be > 0");
   checkArgument(limits_.dim() >= 1, "ModulatedDs: limits must have dimension >= 1");
-  steps_ =
-      std::max(1, static_cast<int>(std::lround((duration_ + options_.settle_time) / options_.dt)));
+  const double beyond =
+      options_.horizon == DsHorizon::kFixed ? options_.settle_time : options_.max_settle_time;
+  steps_ = std::max(1, static_cast<int>(std::lround((duration_ + beyond) / options_.dt)));
 }
 
 Eigen::VectorXd ModulatedDs::controlTimes() const {
@@ -35,6 +55,17 @@ Eigen::VectorXd ModulatedDs::controlTimes() const {
 double ModulatedDs::gamma(double t) const {
   const double s = std::max((duration_ - t) / duration_, 0.0);
   return s * s;
+}
+
+bool ModulatedDs::settled(double t, const Eigen::Ref<const Eigen::VectorXd>& pos,
+                          const Eigen::Ref<const Eigen::VectorXd>& goal,
+                          const Eigen::VectorXd& vel) const {
+  if (t < duration_) return false;
+  for (int i = 0; i < pos.size(); ++i)
+    if (std::abs(goal[i] - pos[i]) > options_.settle_tolerance ||
+        std::abs(vel[i]) > options_.settle_speed)
+      return false;
+  return true;
 }
 
 namespace {
@@ -82,7 +113,10 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
   if (contact) stats.min_clearance = contact->clearance(*contact_ws, start);
 
   const bool stick = contact && contact->blocks() && options_.stop_at_contact;
+  const bool converge =
+      options_.horizon == DsHorizon::kConverge && options_.mode == DsMode::kModulated;
   bool stuck = false;
+  stats.steps = steps_;
   for (int k = 0; k < steps_; ++k) {
     const double t = k * dt;
     auto pos = tr.q.col(k);
@@ -114,12 +148,23 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
     tr.q.col(k + 1) = ws.next;
     ws.vel = (ws.next - pos) / dt;
     tr.dq.col(k + 1) = ws.vel;
+    if (converge && settled((k + 1) * dt, ws.next, goal, ws.vel)) {
+      // Settled: the run ends here; the remaining columns hold the posture at rest.
+      stats.steps = k + 1;
+      for (int j = k + 2; j <= steps_; ++j) {
+        tr.t[j] = j * dt;
+        tr.q.col(j) = tr.q.col(k + 1);
+        tr.dq.col(j).setZero();
+      }
+      break;
+    }
   }
   return stats;
 }
 
 DsRunStats ModulatedDs::replay(const Eigen::Ref<const Eigen::MatrixXd>& path, DsWorkspace& ws,
-                               const ContactModel* contact, ContactWorkspace* contact_ws) const {
+                               const ContactModel* contact, ContactWorkspace* contact_ws,
+                               const Eigen::VectorXd* goal) const {
   const int n = dim();
   checkSize("ModulatedDs::replay path rows", n, path.rows());
   checkSize("ModulatedDs::replay path cols (steps + 1)", steps_ + 1L, path.cols());
@@ -137,7 +182,11 @@ DsRunStats ModulatedDs::replay(const Eigen::Ref<const Eigen::MatrixXd>& path, Ds
   tr.dq.col(0).setZero();
   if (contact) stats.min_clearance = contact->clearance(*contact_ws, path.col(0));
   const bool stick = contact && contact->blocks() && options_.stop_at_contact;
+  if (goal) checkSize("ModulatedDs::replay goal", n, goal->size());
+  const bool converge =
+      goal && options_.horizon == DsHorizon::kConverge && options_.mode == DsMode::kModulated;
   bool stuck = false;
+  stats.steps = steps_;
   for (int k = 0; k < steps_; ++k) {
     auto pos = tr.q.col(k);
     tr.t[k + 1] = (k + 1) * dt;
@@ -150,7 +199,18 @@ DsRunStats ModulatedDs::replay(const Eigen::Ref<const Eigen::MatrixXd>& path, Ds
     if (contact && contactStep(*contact, *contact_ws, pos, ws.next, k, stats) && stick)
       stuck = true;
     tr.q.col(k + 1) = ws.next;
-    tr.dq.col(k + 1) = (ws.next - pos) / dt;
+    ws.vel = (ws.next - pos) / dt;
+    tr.dq.col(k + 1) = ws.vel;
+    if (converge && settled((k + 1) * dt, ws.next, *goal, ws.vel)) {
+      // The same rule as run(): a DS trajectory replayed ends where its run ended.
+      stats.steps = k + 1;
+      for (int j = k + 2; j <= steps_; ++j) {
+        tr.t[j] = j * dt;
+        tr.q.col(j) = tr.q.col(k + 1);
+        tr.dq.col(j).setZero();
+      }
+      break;
+    }
   }
   return stats;
 }

@@ -154,7 +154,7 @@ const Rollout& Problem::evaluatePath(const Eigen::Ref<const Eigen::MatrixXd>& pa
   if (!path.allFinite()) throw InputError("the joint path to score is not finite");
   if ((path.col(0) - start_).cwiseAbs().maxCoeff() > 1e-9)
     throw std::invalid_argument("Problem::evaluatePath: the path does not begin at the start");
-  const DsRunStats stats = ds_.replay(path, ws.ds, contact_.get(), ws.contact.get());
+  const DsRunStats stats = ds_.replay(path, ws.ds, contact_.get(), ws.contact.get(), &goal_);
   finish(stats, ws);
   return ws.rollout;
 }
@@ -164,19 +164,23 @@ void Problem::finish(const DsRunStats& stats, ProblemWorkspace& ws) const {
   r.traj.t = ws.ds.traj.t;
   r.traj.q = ws.ds.traj.q;
   r.traj.dq = ws.ds.traj.dq;
-  r.final_distance = (ws.ds.traj.q.col(steps()) - goal_).norm();
+  r.steps = stats.steps;
+  r.final_distance = (ws.ds.traj.q.col(r.steps) - goal_).norm();
   r.min_clearance = stats.min_clearance;
   r.contact_steps = stats.contact_steps;
   r.collided = stats.contact || stats.min_clearance < 0.0;
   const bool penalty = contact_ && !contact_->blocks();
-  r.reward = computeReward(options_.reward, ws.ds.traj.dq, first_profile_, r.final_distance,
+  // The deviation sums over the used steps only (all N under the fixed horizon).
+  r.reward = computeReward(options_.reward, ws.ds.traj.dq.leftCols(r.steps + 1),
+                           first_profile_.leftCols(r.steps), r.final_distance,
                            penalty ? stats.penetration_sum : 0.0);
   r.success = r.final_distance < options_.success_epsilon && !r.collided;
   if (options_.record_hand_path && arm_) {
-    for (int k = 0; k <= steps(); ++k) {
+    for (int k = 0; k <= r.steps; ++k) {
       arm_->forwardKinematics(r.traj.q.col(k), *ws.arm);
       r.hand.col(k) = ws.arm->points.col(arm_->dof());
     }
+    for (int k = r.steps + 1; k <= steps(); ++k) r.hand.col(k) = r.hand.col(r.steps);
   }
 }
 

@@ -6,12 +6,32 @@ const OptionTable<DsOptions>& dsOptionTable() {
   static const OptionTable<DsOptions> table = [] {
     using R = OptionRange;
     OptionTable<DsOptions> t("ds");
-    t.real("dt", &DsOptions::dt, R::leftOpen(0.0, 1.0), "s", "Control step");
-    t.real("settle_time", &DsOptions::settle_time, R::atLeast(0.0), "s",
-           "Horizon beyond the demonstrated duration T; steps = round((T + settle_time) / dt)");
-    t.real("alpha", &DsOptions::alpha, R::above(0.0), "1/s", "DS damping gain (alpha dt <= 1)");
+    t.real("dt", &DsOptions::dt, R::leftOpen(0.0, 1.0), "s",
+           "Control step (default 0.005 s, with alpha 12 /s and beta 3 /s: the default gains "
+           "reproduce a demonstrated shape; the paper's protocol uses 0.02 s, 8 /s, 2 /s)");
+    t.real("alpha", &DsOptions::alpha, R::above(0.0), "1/s",
+           "DS damping gain (alpha dt <= 1; default 12 /s: with beta = alpha / 4 the DS settles "
+           "within about 1 s of T while gamma still lets the profile shape the motion)");
     t.real("beta", &DsOptions::beta, R::above(0.0), "1/s",
            "DS stiffness gain (beta dt <= 1; alpha / 4 is critical damping)");
+    t.choice("horizon", &DsOptions::horizon,
+             std::vector<std::pair<std::string, DsHorizon>>{{"converge", DsHorizon::kConverge},
+                                                            {"fixed", DsHorizon::kFixed}},
+             "converge: a rollout ends once settled at the goal after T (settle_tolerance, "
+             "settle_speed), at most max_settle_time beyond T; fixed: exactly settle_time beyond "
+             "T (the paper's protocol)");
+    t.real("settle_time", &DsOptions::settle_time, R::atLeast(0.0), "s",
+           "Fixed horizon beyond the demonstrated duration T; steps = round((T + settle_time) / "
+           "dt)");
+    t.real("max_settle_time", &DsOptions::max_settle_time, R::atLeast(0.0), "s",
+           "Converge horizon's cap beyond T; steps (the capacity) = round((T + max_settle_time) / "
+           "dt)");
+    t.real("settle_tolerance", &DsOptions::settle_tolerance, R::above(0.0), "rad",
+           "Converge horizon: settled when every joint is this close to the goal (and slower "
+           "than settle_speed)");
+    t.real("settle_speed", &DsOptions::settle_speed, R::above(0.0), "rad/s",
+           "Converge horizon: settled when every joint moves slower than this (and is within "
+           "settle_tolerance of the goal)");
     t.choice("ds_mode", &DsOptions::mode,
              std::vector<std::pair<std::string, DsMode>>{{"modulated", DsMode::kModulated},
                                                          {"profile-only", DsMode::kProfileOnly}},

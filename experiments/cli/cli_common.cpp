@@ -197,7 +197,7 @@ nlohmann::json rolloutJson(const Rollout& r) {
   nlohmann::json j;
   j["final_distance"] = r.final_distance;
   j["success"] = r.success;
-  j["steps"] = r.traj.steps();
+  j["steps"] = r.steps;
   j["collided"] = r.collided;
   j["min_clearance"] =
       std::isfinite(r.min_clearance) ? nlohmann::json(r.min_clearance) : nlohmann::json(nullptr);

@@ -150,7 +150,7 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
     out["success"] = r.success;
     if (!trajectory_dir.empty()) {
       const std::string path = trajectory_dir + "/traj_" + std::to_string(seq) + ".csv";
-      writeTrajectoryCsv(r.traj, p.arm(), path);
+      writeTrajectoryCsv(r.usedTrajectory(), p.arm(), path);
       out["trajectory"] = path;
     }
     return out;

@@ -37,7 +37,7 @@ void registerRolloutCommands(CLI::App& app) {
       const ResolvedProblem rp = resolveProblem(a->problem.toSetup());
       auto ws = rp.problem->makeWorkspace();
       const Rollout& r = rp.problem->evaluate(rp.problem->initialParameters(), *ws);
-      if (!a->out.empty()) writeTrajectoryCsv(r.traj, rp.problem->arm(), a->out);
+      if (!a->out.empty()) writeTrajectoryCsv(r.usedTrajectory(), rp.problem->arm(), a->out);
       nlohmann::json j = rolloutJson(r);
       j["model"] = rp.model_source;
       if (rp.scene) j["scene"] = rp.scene_source;

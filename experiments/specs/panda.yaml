@@ -7,9 +7,9 @@ name: panda
 scene: panda
 demos: {count: 26, seed: 1}
 model: {components: 6, samples: 100, init: slices}
-problem: {contact: block, dt: 0.02, settle_time: 1.0, alpha: 8.0, beta: 2.0, ds_mode: modulated,
-          stop_at_contact: true, c1: 0.05, c2: 20.0, c3: 200.0, scale_final_by_steps: false,
-          success_epsilon: 0.01, variance: paper}
+problem: {contact: block, dt: 0.02, alpha: 8.0, beta: 2.0, horizon: fixed, settle_time: 1.0,
+          ds_mode: modulated, stop_at_contact: true, c1: 0.05, c2: 20.0, c3: 200.0,
+          scale_final_by_steps: false, success_epsilon: 0.01, variance: paper}
 starts: all
 runs: 12
 budget: {trials: 10000, rollouts: 0, wall_time_s: 0}

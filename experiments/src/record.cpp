@@ -38,7 +38,7 @@ std::string cellRecord(const CellInfo& info, const Summary& s, const Problem& pr
     j["reward"] = r.reward.total;
     j["reward_parts"] = r.reward.labelled();
     if (info.keep_path && problem.arm()) {
-      const Eigen::Matrix3Xd hand = problem.handPath(r.traj);
+      const Eigen::Matrix3Xd hand = problem.handPath(r.usedTrajectory());
       const int n = static_cast<int>(hand.cols());
       const int stride = std::max(1, (n + kMaxPathPoints - 1) / kMaxPathPoints);
       json path = json::array();

@@ -173,13 +173,17 @@ void bindProblem(py::module_& m) {
       .def_property_readonly("collided", [](const PyRollout& r) { return r.r.collided; })
       .def_property_readonly("contact_steps", [](const PyRollout& r) { return r.r.contact_steps; })
       .def_property_readonly(
-          "trajectory", [](const PyRollout& r) { return trajectoryDict(r.r.traj); },
-          "dict: t (N + 1,) [s], q (N + 1, n) postures [rad], dq (N + 1, n) velocities [rad/s]")
+          "steps", [](const PyRollout& r) { return r.r.steps; },
+          "steps the rollout used: N = Problem.steps, or fewer when the converge horizon settled")
+      .def_property_readonly(
+          "trajectory", [](const PyRollout& r) { return trajectoryDict(r.r.usedTrajectory()); },
+          "dict: t (N + 1,) [s], q (N + 1, n) postures [rad], dq (N + 1, n) velocities [rad/s]; "
+          "N the steps used")
       .def_property_readonly(
           "hand",
           [](const PyRollout& r) -> py::object {
             if (!r.problem->arm()) return py::none();
-            return fromColumns(r.problem->handPath(r.r.traj));
+            return fromColumns(r.problem->handPath(r.r.usedTrajectory()));
           },
           "(N + 1, 3): the tool point's path [m]; None for the pure DS")
       .def("__repr__", [](const PyRollout& r) {
@@ -216,7 +220,10 @@ void bindProblem(py::module_& m) {
       .def_property_readonly("dim", [](const PyProblem& p) { return p.problem().dim(); })
       .def_property_readonly("components",
                              [](const PyProblem& p) { return p.problem().components(); })
-      .def_property_readonly("steps", [](const PyProblem& p) { return p.problem().steps(); })
+      .def_property_readonly(
+          "steps", [](const PyProblem& p) { return p.problem().steps(); },
+          "N, the capacity: profiles, explorations and paths have N steps; a rollout may use "
+          "fewer (Rollout.steps) under the converge horizon")
       .def_property_readonly("parameter_names",
                              [](const PyProblem& p) { return p.problem().parameterNames(); })
       .def_property_readonly(
@@ -307,11 +314,22 @@ void bindProblem(py::module_& m) {
           "evaluate_path",
           [](PyProblem& p, py::handle path) {
             const Problem& pr = p.problem();
-            const Eigen::MatrixXd q = toMatrix(path, "path", pr.steps() + 1, pr.dim()).transpose();
+            const Eigen::MatrixXd given = toMatrix(path, "path", -1, pr.dim());
+            const long rows = given.rows(), full = pr.steps() + 1L;
+            if (rows < 1 || rows > full)
+              throw py::value_error("path: expected shape " + shapeText(full, pr.dim()) +
+                                    " or fewer rows, got (" + std::to_string(rows) + ", " +
+                                    std::to_string(pr.dim()) + ")");
+            // A shorter path (e.g. a rollout's used trajectory) holds its last posture.
+            Eigen::MatrixXd q(pr.dim(), full);
+            q.leftCols(rows) = given.transpose();
+            for (long k = rows; k < full; ++k) q.col(k) = q.col(rows - 1);
             return PyRollout{pr.evaluatePath(q, *p.ws), p.resolved.problem};
           },
           py::arg("path"),
-          "Scores a joint path (N + 1, n) (row 0 the start) exactly as a rollout is scored.")
+          "Scores a joint path (N + 1, n) (row 0 the start) exactly as a rollout is scored; a "
+          "path of fewer rows (e.g. a rollout's trajectory, which has its used steps only) "
+          "holds its last posture for the remaining steps.")
       .def(
           "evaluate_batch",
           [](const PyProblem& p, py::handle xs, int threads) {
@@ -447,7 +465,7 @@ void bindProblem(py::module_& m) {
           "trajectory",
           [](const PySummary& s) -> py::object {
             if (!s.s.final_rollout) return py::none();
-            return trajectoryDict(s.s.final_rollout->traj);
+            return trajectoryDict(s.s.final_rollout->usedTrajectory());
           },
           "the rollout's trajectory dict (t, q, dq); None if no trial ran")
       .def_property_readonly("properties", [](const PySummary& s) { return s.s.properties; })

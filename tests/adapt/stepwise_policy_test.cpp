@@ -18,8 +18,8 @@ struct Fixture {
     DefaultModelOptions o;
     o.demos.count = 8;
     VelocityModel model = learnDefaultModel(*arm, task, o);
-    problem = std::make_unique<Problem>(arm, model, ProblemOptions{}, task.startPostures(*arm)[3],
-                                        task.goalPosture(*arm));
+    problem = std::make_unique<Problem>(arm, model, ProblemOptions::paper(),
+                                        task.startPostures(*arm)[3], task.goalPosture(*arm));
   }
 };
 

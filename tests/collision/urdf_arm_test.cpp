@@ -557,7 +557,7 @@ TEST(UrdfArmTest, Hoap3UrdfGivesIdenticalRollouts) {
   auto problemOn = [&](const Scene& s, int start) {
     auto world = std::make_shared<const CollisionWorld>(s);
     return std::make_unique<Problem>(std::make_shared<const ArmModel>(s.arm), model,
-                                     ProblemOptions{}, s.task.startPostures(s.arm)[start],
+                                     ProblemOptions::paper(), s.task.startPostures(s.arm)[start],
                                      s.task.goalPosture(s.arm),
                                      std::make_shared<SceneContactModel>(world));
   };

@@ -9,6 +9,7 @@
 #include "imitate/core/error.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "imitate/core/gmr.hpp"
@@ -65,7 +66,15 @@ TEST(DsOptions, DefaultsAreValidAndChecked) {
 TEST(ModulatedDs, StepsAndControlTimes) {
   DsOptions o;
   o.dt = 0.02;
+  o.horizon = DsHorizon::kFixed;
   o.settle_time = 1.0;
+  {
+    // The converge horizon's capacity: round((T + max_settle_time) / dt).
+    DsOptions c = o;
+    c.horizon = DsHorizon::kConverge;
+    c.max_settle_time = 4.0;
+    EXPECT_EQ(ModulatedDs(c, JointLimits::unbounded(3), 3.0).steps(), 350);
+  }
   const ModulatedDs ds(o, JointLimits::unbounded(3), 3.0);
   EXPECT_EQ(ds.steps(), 200);  // round((3 + 1) / 0.02)
   EXPECT_EQ(ds.dim(), 3);
@@ -103,6 +112,7 @@ TEST(ModulatedDs, MatchesTheReferenceEquationsIn2D) {
   for (DsMode mode : {DsMode::kModulated, DsMode::kProfileOnly}) {
     DsOptions o;
     o.mode = mode;
+    o.horizon = DsHorizon::kFixed;  // every step of the horizon, as the reference runs
     o.dt = 0.01;
     o.alpha = 20.0;
     o.beta = 5.0;
@@ -129,6 +139,7 @@ TEST(ModulatedDs, MatchesTheReferenceEquationsIn2D) {
 TEST(ModulatedDs, PureDsIn2DConvergesToTheGoal) {
   // No modulation (zero profile): the spring-damper alone, critically damped (beta = alpha / 4).
   DsOptions o;
+  o.horizon = DsHorizon::kFixed;
   o.dt = 0.01;
   o.alpha = 8.0;
   o.beta = 2.0;
@@ -374,6 +385,7 @@ TEST(ModulatedDs, WithoutStopAtContactTheArmMayLeaveTheWall) {
   DsOptions o;
   o.dt = 0.01;
   o.mode = DsMode::kProfileOnly;
+  o.horizon = DsHorizon::kFixed;
   o.settle_time = 0.0;  // T = 1.5 s: the profile is commanded on every step
   Eigen::MatrixXd profile;
   for (bool stop : {true, false}) {
@@ -403,6 +415,7 @@ TEST(ModulatedDs, PenaltyContactLetsTheArmThroughAndSumsTheDepth) {
   DsOptions o;
   o.dt = 0.01;
   o.mode = DsMode::kProfileOnly;
+  o.horizon = DsHorizon::kFixed;
   o.settle_time = 0.0;
   const ModulatedDs ds(o, JointLimits::unbounded(1), 2.0);
   const Eigen::MatrixXd profile = Eigen::MatrixXd::Ones(1, ds.steps());  // 1 rad/s for 2 s
@@ -418,6 +431,89 @@ TEST(ModulatedDs, PenaltyContactLetsTheArmThroughAndSumsTheDepth) {
   EXPECT_EQ(stats.first_contact_step, 50);
   EXPECT_NEAR(stats.penetration_sum, 0.01 * (51 + 200) * 150 / 2 - 150 * 0.505, 1e-9);
   EXPECT_NEAR(stats.min_clearance, 0.505 - 2.0, 1e-9);
+}
+
+// ---- The horizon: converge (the default) or fixed ----
+
+// A smooth random 2-D modulation profile for `ds`.
+Eigen::MatrixXd randomProfile(const ModulatedDs& ds, Rng& rng, double scale) {
+  Eigen::MatrixXd p(ds.dim(), ds.steps());
+  for (int i = 0; i < ds.dim(); ++i) {
+    const double a = rng.normal() * scale, b = rng.normal() * scale, w = rng.uniform(1.0, 6.0);
+    for (int k = 0; k < ds.steps(); ++k) p(i, k) = a + b * std::sin(w * k * ds.dt());
+  }
+  return p;
+}
+
+TEST(ModulatedDs, ConvergeHorizonIsTheFixedRunCutAtSettlingThenHeld) {
+  Rng rng(45);
+  DsOptions c;  // library defaults: the converge horizon
+  ASSERT_EQ(c.horizon, DsHorizon::kConverge);
+  DsOptions f = c;
+  f.horizon = DsHorizon::kFixed;
+  f.settle_time = c.max_settle_time;  // the same capacity
+  const double T = 1.2;
+  const ModulatedDs cds(c, JointLimits::unbounded(2), T), fds(f, JointLimits::unbounded(2), T);
+  ASSERT_EQ(cds.steps(), fds.steps());
+  const int N = cds.steps();
+  DsWorkspace cws(2, N), fws(2, N);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::MatrixXd profile = randomProfile(cds, rng, 1.0);
+    const Eigen::Vector2d start(rng.uniform(-2, 2), rng.uniform(-2, 2));
+    const Eigen::Vector2d goal(rng.uniform(-2, 2), rng.uniform(-2, 2));
+    const DsRunStats cs = cds.run(profile, start, goal, cws);
+    const DsRunStats fs = fds.run(profile, start, goal, fws);
+    EXPECT_EQ(fs.steps, N);
+    const int used = cs.steps;
+    ASSERT_LT(used, N) << "trial " << trial << ": settled early";
+    EXPECT_GE(used * c.dt, T - 1e-12);
+    // Up to the settling step the runs are the same, bit for bit.
+    EXPECT_EQ(cws.traj.q.leftCols(used + 1), fws.traj.q.leftCols(used + 1));
+    EXPECT_EQ(cws.traj.dq.leftCols(used + 1), fws.traj.dq.leftCols(used + 1));
+    // Settled there, and not one step earlier (after T).
+    const auto settledAt = [&](const DsWorkspace& w, int k) {
+      return k * c.dt >= T &&
+             (w.traj.q.col(k) - goal).cwiseAbs().maxCoeff() <= c.settle_tolerance &&
+             w.traj.dq.col(k).cwiseAbs().maxCoeff() <= c.settle_speed;
+    };
+    EXPECT_TRUE(settledAt(cws, used));
+    EXPECT_FALSE(settledAt(cws, used - 1));
+    // Beyond it the posture is held at rest, on the same clock.
+    for (int k = used + 1; k <= N; ++k) {
+      ASSERT_EQ(cws.traj.q.col(k), cws.traj.q.col(used)) << k;
+      ASSERT_EQ(cws.traj.dq.col(k).norm(), 0.0) << k;
+      ASSERT_NEAR(cws.traj.t[k], k * c.dt, 1e-12) << k;
+    }
+    // The used part as a trajectory of its own.
+    const Trajectory head = cws.traj.leading(used);
+    EXPECT_EQ(head.steps(), used);
+    EXPECT_EQ(head.q, cws.traj.q.leftCols(used + 1));
+    EXPECT_LT((cws.traj.q.col(N) - goal).norm(), std::sqrt(2.0) * c.settle_tolerance);
+  }
+}
+
+TEST(ModulatedDs, ConvergeHorizonStopsAtTheCap) {
+  DsOptions o;
+  o.max_settle_time = 0.5;
+  o.settle_tolerance = 1e-300;  // never settled
+  const double T = 1.0;
+  const ModulatedDs ds(o, JointLimits::unbounded(2), T);
+  EXPECT_EQ(ds.steps(), static_cast<int>(std::lround((T + 0.5) / o.dt)));
+  DsWorkspace ws(2, ds.steps());
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(2, ds.steps());
+  const DsRunStats s = ds.run(zero, Eigen::Vector2d(1.0, -1.0), Eigen::Vector2d(0.0, 0.0), ws);
+  EXPECT_EQ(s.steps, ds.steps());
+  EXPECT_NEAR(ws.traj.t[ds.steps()], T + 0.5, 1e-9);
+  // The profile-only ablation has no DS to settle: it always runs to the cap.
+  DsOptions p;
+  p.mode = DsMode::kProfileOnly;
+  const ModulatedDs pds(p, JointLimits::unbounded(2), T);
+  DsWorkspace pws(2, pds.steps());
+  const Eigen::MatrixXd pzero = Eigen::MatrixXd::Zero(2, pds.steps());
+  const Eigen::Vector2d at(0.0, 0.0);
+  EXPECT_EQ(pds.run(pzero, at, at, pws).steps, pds.steps());
+  // replay() scores a given path of the full capacity.
+  EXPECT_EQ(pds.replay(pws.traj.q, pws).steps, pds.steps());
 }
 
 // ---- The HOAP-3 task with a learned profile, no obstacle ----
@@ -466,8 +562,10 @@ std::vector<Eigen::VectorXd> LearnedReaching::starts_;
 
 TEST_F(LearnedReaching, TaskStartsReachTheGoalWithDefaultOptions) {
   ASSERT_EQ(starts_.size(), 23u);
-  // Measured: 0.0076 rad at worst with the defaults (dt 0.02 s, settle 1 s).
-  EXPECT_LT(worstFinalDistance(DsOptions{}, starts_), 0.01);
+  // Measured: 0.0015 rad at worst with the defaults (dt 0.005 s, converge horizon).
+  const double worst = worstFinalDistance(DsOptions{}, starts_);
+  std::printf("task starts: worst final distance %.6f rad\n", worst);
+  EXPECT_LT(worst, 0.01);
 }
 
 TEST_F(LearnedReaching, RandomStartsAcrossTheJointRangeReachTheGoal) {
@@ -486,11 +584,59 @@ TEST_F(LearnedReaching, RandomStartsAcrossTheJointRangeReachTheGoal) {
       q[i] = (c >> i) & 1 ? arm_->limits().upper[i] : arm_->limits().lower[i];
     starts.push_back(q);
   }
-  // With the default settle time of 1 s the worst of 1000 random starts ends 0.0112 rad from the
-  // goal, just outside the 0.01 rad success threshold; 0.5 s more brings it to 0.0024 rad.
-  DsOptions o;
-  o.settle_time = 1.5;
-  EXPECT_LT(worstFinalDistance(o, starts), 0.01);
+  // The converge horizon runs until settled: no settle time to tune (with the former fixed
+  // second the worst of 1000 random starts ended 0.0112 rad from the goal). Measured:
+  // 0.0018 rad at worst.
+  const double worst = worstFinalDistance(DsOptions{}, starts);
+  std::printf("random starts: worst final distance %.6f rad\n", worst);
+  EXPECT_LT(worst, 0.01);
+}
+
+// Issue 17: the DS reaches every goal inside the joint limits. 1,000 start/goal pairs drawn
+// uniformly inside the HOAP-3's limits, the library defaults (converge horizon), the learned T,
+// each under a zero profile, a smooth random profile (up to ~1 rad/s) and the learned GMR
+// profile: every run ends within epsilon = 0.01 rad of its goal and never leaves the limits.
+// Before the L fix (the slow-down band starts at the goal when the goal is in the band) and the
+// converge horizon, 17 of 30 such pairs missed by up to 0.072 rad. Measured (3,000 runs):
+// 0.0019 rad at worst (the tolerance, 1e-3 rad per joint, bounds it by 0.002), settled within
+// 855 of the 1,605 steps (4.3 s; T = 3.03 s).
+TEST_F(LearnedReaching, ThousandRandomStartGoalPairsInsideTheLimitsAllConverge) {
+  const DsOptions o;  // library defaults
+  const JointLimits& lim = arm_->limits();
+  const ModulatedDs ds(o, lim, model_->duration);
+  const GmrTable tab = Gmr(model_->gmm).table(ds.controlTimes());
+  DsWorkspace ws(4, ds.steps());
+  Rng rng(1017);
+  const auto uniform = [&] {
+    Eigen::VectorXd q(4);
+    for (int i = 0; i < 4; ++i) q[i] = rng.uniform(lim.lower[i], lim.upper[i]);
+    return q;
+  };
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(4, ds.steps());
+  double worst = 0.0;
+  int most_steps = 0, runs = 0;
+  for (int pair = 0; pair < 1000; ++pair) {
+    const Eigen::VectorXd start = uniform(), goal = uniform();
+    const Eigen::MatrixXd random = randomProfile(ds, rng, 0.5);
+    for (const Eigen::MatrixXd* profile : {&zero, &random, &tab.mean}) {
+      const DsRunStats s = ds.run(*profile, start, goal, ws);
+      ++runs;
+      const double d = (ws.traj.q.col(ds.steps()) - goal).norm();
+      ASSERT_LT(d, 0.01) << "pair " << pair << " goal " << goal.transpose() << " start "
+                         << start.transpose();
+      for (int k = 0; k <= ds.steps(); ++k)
+        ASSERT_TRUE(lim.contains(ws.traj.q.col(k))) << "pair " << pair << " step " << k;
+      worst = std::max(worst, d);
+      most_steps = std::max(most_steps, s.steps);
+    }
+  }
+  std::printf(
+      "%d runs: worst final distance %.6f rad, at most %d of %d steps (%.3f s of T + %.3f"
+      " s)\n",
+      runs, worst, most_steps, ds.steps(), most_steps * o.dt, model_->duration + o.max_settle_time);
+  RecordProperty("worst_final_distance", std::to_string(worst));
+  RecordProperty("most_steps_used", std::to_string(most_steps));
+  EXPECT_LT(most_steps, ds.steps());  // every run settled before the cap
 }
 
 }  // namespace

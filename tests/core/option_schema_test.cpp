@@ -185,7 +185,8 @@ TEST(ProblemOptionTable, DefaultsAreValidAndEveryOptionRoundTrips) {
   std::string why;
   EXPECT_TRUE(t.validate(defaults, &why)) << why;
   EXPECT_EQ(t.keys(), (std::vector<std::string>{
-                          "dt", "settle_time", "alpha", "beta", "ds_mode", "stop_at_contact", "c1",
+                          "dt", "alpha", "beta", "horizon", "settle_time", "max_settle_time",
+                          "settle_tolerance", "settle_speed", "ds_mode", "stop_at_contact", "c1",
                           "c2", "c3", "scale_final_by_steps", "success_epsilon", "variance"}));
   ProblemOptions o;
   t.setAll(o, t.toMap(defaults));

@@ -85,6 +85,8 @@ TEST(Problem, TheDsTrajectoryScoredAsAPathIsTheRolloutBitForBit) {
     const Rollout r = p.evaluate(mu, *ws);
     const Rollout& s = p.evaluatePath(r.traj.q, *ws);
     EXPECT_EQ(s.traj.q, r.traj.q);
+    EXPECT_EQ(s.steps, r.steps);
+    EXPECT_LT(r.steps, p.steps());  // the converge horizon (the default) ended it early
     EXPECT_EQ(s.final_distance, r.final_distance);
     EXPECT_EQ(s.success, r.success);
     EXPECT_EQ(s.collided, r.collided);
@@ -116,6 +118,43 @@ TEST(Problem, APathThroughABlockingObstacleStopsThereAndFails) {
   EXPECT_NEAR(s.traj.q(0, s.traj.steps()), wall, 1e-12);
   EXPECT_GT(s.final_distance, 0.01);
   for (int k = 0; k <= s.traj.steps(); ++k) ASSERT_LE(s.traj.q(0, k), wall + 1e-12) << k;
+}
+
+// The converge horizon (the default): the rollout ends once settled at the goal after T; the
+// reward's deviation sums over the used steps only and the final distance is taken there.
+// The fixed horizon uses every step.
+TEST(Problem, TheConvergeHorizonScoresTheUsedStepsOnly) {
+  const Fixture& f = fixture();
+  const Problem p = f.make();
+  auto ws = p.makeWorkspace();
+  const Rollout r = p.evaluate(p.initialParameters(), *ws);
+  ASSERT_TRUE(r.success);
+  const int used = r.steps;
+  ASSERT_GT(used * p.ds().dt(), p.model().duration - 1e-12);
+  ASSERT_LT(used, p.steps());
+  double dev = 0.0;
+  for (int k = 0; k < used; ++k) dev += (r.traj.dq.col(k + 1) - p.firstProfile().col(k)).norm();
+  const RewardOptions& ro = p.options().reward;
+  EXPECT_NEAR(r.reward.deviation, -ro.c1 * dev, 1e-12 * dev);
+  EXPECT_EQ(r.final_distance, (r.traj.q.col(used) - p.goal()).norm());
+  EXPECT_EQ(r.reward.goal_term, -ro.c2 * r.final_distance);
+  EXPECT_EQ(r.usedTrajectory().steps(), used);
+  EXPECT_EQ(r.usedTrajectory().q, r.traj.q.leftCols(used + 1));
+  // The same problem with a fixed horizon as long as the cap: the same motion up to `used`,
+  // every step scored.
+  ProblemOptions fo;
+  fo.ds.horizon = DsHorizon::kFixed;
+  fo.ds.settle_time = fo.ds.max_settle_time;
+  const Problem fixed(f.arm, f.model, fo, p.start(), p.goal());
+  ASSERT_EQ(fixed.steps(), p.steps());
+  auto fws = fixed.makeWorkspace();
+  const Rollout& s = fixed.evaluate(fixed.initialParameters(), *fws);
+  EXPECT_EQ(s.steps, fixed.steps());
+  EXPECT_EQ(s.traj.q.leftCols(used + 1), r.traj.q.leftCols(used + 1));
+  double all = 0.0;
+  for (int k = 0; k < s.steps; ++k)
+    all += (s.traj.dq.col(k + 1) - fixed.firstProfile().col(k)).norm();
+  EXPECT_NEAR(s.reward.deviation, -ro.c1 * all, 1e-12 * all);
 }
 
 TEST(Problem, EvaluatePathRefusesBadPaths) {

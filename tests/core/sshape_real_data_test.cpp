@@ -22,6 +22,7 @@ struct Reference {
   double duration = 0.0;  // mean demo duration T [s]
   Eigen::MatrixXd mean;   // 2 x S mean demonstration on [0, T]
   double size = 0.0;      // diagonal of the demos' bounding box
+  double side = 0.0;      // largest side of the demos' bounding box (issue 17's measure)
 };
 
 constexpr int kSamples = 100;
@@ -39,18 +40,21 @@ Reference loadReference() {
     hi = hi.cwiseMax(d.x.rowwise().maxCoeff());
   }
   r.size = (hi - lo).norm();
+  r.side = (hi - lo).maxCoeff();
   return r;
 }
 
 struct Reproduction {
   double rmse = 0.0;        // over [0, T] at the mean demo's normalised times, / size
+  double rmse_side = 0.0;   // the same RMS distance / the largest side
+  double end_side = 0.0;    // final distance to the goal / the largest side
   double end_error = 0.0;   // final distance to the goal, / size
   double error_at_T = 0.0;  // distance to the goal at t = T, / size
 };
 
 Reproduction reproduce(const Reference& ref, int components, const DsOptions& o) {
   GmmFitOptions fit;
-  fit.components = components;
+  if (components > 0) fit.components = components;  // else the library's default K
   const VelocityModel model = learnVelocityModel(ref.demos, fit);
   EXPECT_NEAR(model.duration, ref.duration, 1e-12);
   const ModulatedDs ds(o, JointLimits::unbounded(2), model.duration);
@@ -72,6 +76,8 @@ Reproduction reproduce(const Reference& ref, int components, const DsOptions& o)
   Reproduction r;
   r.rmse = std::sqrt(se / kSamples) / ref.size;
   r.end_error = (tr.q.col(tr.steps()) - goal).norm() / ref.size;
+  r.rmse_side = r.rmse * ref.size / ref.side;
+  r.end_side = r.end_error * ref.size / ref.side;
   const int kT = static_cast<int>(std::lround(model.duration / o.dt));
   r.error_at_T = (tr.q.col(kT) - goal).norm() / ref.size;
   return r;
@@ -101,6 +107,7 @@ TEST(SShapeRealData, ModulatedDsReproducesTheS) {
   o.dt = 0.01;
   o.alpha = 8.0;
   o.beta = 4.0;
+  o.horizon = DsHorizon::kFixed;
   o.settle_time = 1.0;
   for (int K : {6, 7, 8}) {
     const Reproduction r = reproduce(ref, K, o);
@@ -128,15 +135,15 @@ TEST(SShapeRealData, GmrProfileAloneFollowsTheMeanDemo) {
   }
 }
 
-// With the default gains (alpha = 8 /s, beta = 2 /s: critical damping) the DS pulls the path off
+// With the paper's gains (alpha = 8 /s, beta = 2 /s: critical damping) the DS pulls the path off
 // the S: the path keeps the S's shape but lags in time and cuts the last bulge short; at t = T
 // it is still 18% of the size from the goal, reached only during the settle time. Measured:
 // RMSE / size 0.094 (against 0.080 with beta = 4 and 0.013 for the profile alone), end error /
 // size 0.0043. Larger gains make it worse (alpha 16, beta 8: 0.18), since gamma = (1 - t/T)^2
 // hands most of the command to the DS early (gamma(T/2) = 1/4).
-TEST(SShapeRealData, DefaultGainsLagBehindTheS) {
+TEST(SShapeRealData, PaperGainsLagBehindTheS) {
   const Reference ref = loadReference();
-  DsOptions o;  // default alpha, beta
+  DsOptions o = DsOptions::paper();  // alpha 8 /s, beta 2 /s, fixed settle second
   o.dt = 0.01;
   const Reproduction r = reproduce(ref, 7, o);
   EXPECT_LT(r.end_error, 0.01);
@@ -146,6 +153,31 @@ TEST(SShapeRealData, DefaultGainsLagBehindTheS) {
   stiff.alpha = 16.0;
   stiff.beta = 8.0;
   EXPECT_GT(reproduce(ref, 7, stiff).rmse, r.rmse);
+}
+
+// Issue 17 section 3: a user who imitates a shape expects it back with the library defaults
+// (DsOptions{}, the default K). Issue 17's measure: the RMS distance, time-aligned on [0, T], from
+// the mean demonstration over the largest side of the demos' bounding box, and the final distance
+// to the goal over the same side. Required: at most 10% and at most 0.5%.
+//
+// The paper protocol's options (dt 0.02 s, alpha 8 /s, beta 2 /s, 1 s fixed settle), the former
+// defaults, give the issue's figures: RMS 0.175, end 0.0097. The defaults
+// (dt 0.005 s, alpha 12 /s, beta 3 /s, converge horizon): RMS 0.088, end 0.00002.
+TEST(SShapeRealData, LibraryDefaultsReproduceTheShape) {
+  const Reference ref = loadReference();
+  const Reproduction paper = reproduce(ref, 0, DsOptions::paper());
+  const Reproduction r = reproduce(ref, 0, DsOptions{});
+  std::printf("S-shape, paper options: RMS / largest side = %.4f, end / largest side = %.5f\n",
+              paper.rmse_side, paper.end_side);
+  std::printf("S-shape, library defaults: RMS / largest side = %.4f, end / largest side = %.5f\n",
+              r.rmse_side, r.end_side);
+  RecordProperty("rmse_over_side", std::to_string(r.rmse_side));
+  RecordProperty("end_over_side", std::to_string(r.end_side));
+  EXPECT_LE(r.rmse_side, 0.10);
+  EXPECT_LE(r.end_side, 0.005);
+  // The issue's figures for the former defaults, so the measure here is the issue's.
+  EXPECT_NEAR(paper.rmse_side, 0.175, 0.005);
+  EXPECT_NEAR(paper.end_side, 0.0097, 0.0005);
 }
 
 }  // namespace

@@ -44,6 +44,7 @@ TEST(PandaScene, IsTheUrdfArmWithSelfCollisionOnATable) {
 TEST(PandaScene, TheDsAloneFailsFromTheLowerStartsAndSucceedsFromTheUpperOnes) {
   for (int i = 1; i <= 23; ++i) {
     ProblemSetup setup;
+    setup.options = ProblemOptions::paper();  // the panda spec's calibration
     setup.scene_path = "panda";
     setup.start_index = i;
     const ResolvedProblem rp = resolveProblem(setup);

@@ -67,10 +67,12 @@ std::string otherValue(const OptionSpec<ProblemSetup>& s) {
 TEST(ProblemOptions, OneNameEach) {
   const auto& t = problemSetupOptionTable();
   EXPECT_EQ(t.keys().front(), "contact");
-  for (const char* k : {"dt", "settle_time", "alpha", "beta", "ds_mode", "stop_at_contact", "c1",
+  for (const char* k : {"dt", "alpha", "beta", "horizon", "settle_time", "max_settle_time",
+                        "settle_tolerance", "settle_speed", "ds_mode", "stop_at_contact", "c1",
                         "c2", "c3", "scale_final_by_steps", "success_epsilon", "variance"})
     EXPECT_TRUE(t.has(k)) << k;
   EXPECT_EQ(optionFlag("settle_time"), "--settle-time");
+  EXPECT_EQ(optionFlag("max_settle_time"), "--max-settle-time");
   for (const auto& s : t.specs()) {
     EXPECT_FALSE(s.help.empty()) << s.name;
     // The defaults parse back to themselves.

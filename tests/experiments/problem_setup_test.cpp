@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <thread>
 
 #include "imitate/collision/scene.hpp"
@@ -14,8 +15,11 @@
 namespace imitate {
 namespace {
 
+// The paper protocol's options (experiments/specs/paper.yaml: dt 0.02 s, alpha 8 /s, beta 2 /s,
+// a fixed settle second) are the calibration of the scene's starts.
 TEST(DefaultScene, DsAloneFailsFromTheLowStartsAndSucceedsFromTheTopOnes) {
   ProblemSetup s;
+  s.options = ProblemOptions::paper();
   const ProblemFactory f(s);
   ASSERT_EQ(f.startCount(), 23);
   std::string pattern;
@@ -34,6 +38,23 @@ TEST(DefaultScene, DsAloneFailsFromTheLowStartsAndSucceedsFromTheTopOnes) {
   }
   // The paper: "For position 17 and bigger, the DS is sufficient to find a solution."
   EXPECT_EQ(pattern, "ccccccccccccccccSSSSSSS");
+}
+
+// With the library defaults (dt 0.005 s, alpha 12 /s, beta 3 /s, converge horizon) the DS
+// alone follows the demonstrations more closely, and so into the plate from more starts: it fails
+// (blocked) from starts 1-20 and succeeds from 21-23. Pinned: a change is worth a look.
+TEST(DefaultScene, DsAlonePatternUnderTheLibraryDefaults) {
+  ProblemSetup s;  // library defaults
+  const ProblemFactory f(s);
+  std::string pattern;
+  for (int i = 1; i <= 23; ++i) {
+    const auto p = f.make(i, s.options);
+    auto ws = p->makeWorkspace();
+    const Rollout& r = p->evaluate(p->initialParameters(), *ws);
+    pattern += r.success ? 'S' : (r.collided ? 'c' : 'f');
+  }
+  std::printf("DS alone, library defaults: %s\n", pattern.c_str());
+  EXPECT_EQ(pattern, "ccccccccccccccccccccSSS");
 }
 
 TEST(Problem, ParallelEvaluateWithCollisionMatchesSerialBitForBit) {

@@ -100,10 +100,20 @@ def test_the_rollout_has_its_trajectory_hand_and_scores(paper_problem):
     assert not r.success  # the DS alone fails from start 1 of the paper's scene
     assert r.reward == pytest.approx(sum(r.reward_parts.values()), abs=1e-12)
     assert r.final_distance == pytest.approx(np.linalg.norm(traj["q"][-1] - paper_problem.goal))
-    # A start the DS succeeds from (17-23): its own trajectory, scored as a path, is the rollout.
-    free = imitate.Problem(scene="paper", start=20)
+    assert r.steps == N  # blocked: the converge horizon runs to its cap
+    # A start the DS succeeds from (21-23 under the library defaults; 17-23 with the paper's
+    # options): its own trajectory, scored as a path, is the rollout.
+    free = imitate.Problem(scene="paper", start=23)
     ds = free.evaluate(free.initial_parameters)
     assert ds.success
+    # The converge horizon (the default) ended it early; the trajectory is the used steps.
+    assert ds.steps < free.steps and ds.trajectory["q"].shape == (ds.steps + 1, free.dim)
+    assert ds.hand.shape == (ds.steps + 1, 3)
+    paper = imitate.Problem(scene="paper", start=17,
+                            options={"dt": 0.02, "alpha": 8, "beta": 2, "horizon": "fixed",
+                                     "settle_time": 1})
+    ps = paper.evaluate(paper.initial_parameters)
+    assert ps.success and ps.steps == paper.steps and ps.trajectory["q"].shape[0] == paper.steps + 1
     again = free.evaluate_path(ds.trajectory["q"])
     assert again.final_distance == ds.final_distance and again.success
     np.testing.assert_array_equal(again.trajectory["q"], ds.trajectory["q"])

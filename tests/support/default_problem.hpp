@@ -23,7 +23,9 @@ struct DefaultProblemSetup {
   std::optional<Eigen::VectorXd> start;  ///< explicit start posture [rad] (with start_index 0)
   std::optional<Eigen::VectorXd> goal;   ///< explicit goal [rad]; default: IK of the target
   std::string contact = "block";         ///< block | penalty | ghost | none
-  ProblemOptions options;
+  /// The paper protocol's options: the scene's starts (the DS alone fails from 1-16) are calibrated
+  /// for them; the library defaults (dt 0.005 s, converge horizon) are a separate case.
+  ProblemOptions options = ProblemOptions::paper();
 };
 
 struct DefaultProblem {

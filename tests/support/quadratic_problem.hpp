@@ -58,7 +58,7 @@ inline QuadraticCase makeQuadraticCase() {
   model.duration = 1.0;
   model.names = {"a", "b"};
   model.gmm = Gmm({component(0.25, 0.2, -0.1), component(0.75, 0.4, 0.3)});
-  ProblemOptions options;
+  ProblemOptions options = ProblemOptions::paper();  // dt 0.02 s, a fixed horizon
   options.ds.mode = DsMode::kProfileOnly;
   options.ds.settle_time = 0.2;
   const Eigen::VectorXd start = Eigen::Vector2d(0.0, 0.0);

@@ -28,18 +28,34 @@ struct ProblemOptions {
   GmrVariance variance = GmrVariance::kPaper;  ///< the covariance S(t) exploration uses
   bool record_hand_path = false;               ///< fill Rollout::hand (needs an arm)
   bool isValid(std::string* error) const;
+  /// The paper protocol's options (experiments/specs/paper.yaml): DsOptions::paper() and the
+  /// defaults, which are the paper's, for the rest.
+  static ProblemOptions paper() {
+    ProblemOptions o;
+    o.ds = DsOptions::paper();
+    return o;
+  }
 };
 
 /// One scored rollout.
 struct Rollout {
-  Trajectory traj;              ///< postures and velocities, n x (N + 1)
+  /// Postures and velocities, n x (N + 1) for the capacity N = Problem::steps(); beyond the
+  /// used steps they hold the final posture at rest (see usedTrajectory()).
+  Trajectory traj;
   Eigen::Matrix3Xd hand;        ///< hand path [m], 3 x (N + 1), when recorded
+  int steps = 0;                ///< steps used: N, or fewer when the converge horizon settled
   RewardParts reward;           ///< eq. 13 parts
   double final_distance = 0.0;  ///< |q_N - goal| [rad]
   double min_clearance = std::numeric_limits<double>::infinity();  ///< [m], +inf without contact
   bool collided = false;  ///< touched or entered an obstacle (clearance < 0 for ghost)
   int contact_steps = 0;  ///< steps that touched
   bool success = false;   ///< final_distance < epsilon and no contact
+  /// The used part of traj: steps + 1 samples (allocates; for output).
+  Trajectory usedTrajectory() const { return traj.leading(steps); }
+  /// The used part of hand: 3 x (steps + 1) (empty when not recorded).
+  Eigen::Matrix3Xd usedHand() const {
+    return hand.cols() ? Eigen::Matrix3Xd(hand.leftCols(steps + 1)) : Eigen::Matrix3Xd();
+  }
 };
 
 class Problem;
@@ -69,6 +85,8 @@ class Problem {
   std::vector<std::string> parameterNames() const;
   /// The model's own velocity means, row-major K x n: the first trial's parameters.
   const Eigen::VectorXd& initialParameters() const { return initial_; }
+  /// The capacity N: profiles, explorations and paths have N steps; a rollout may use fewer
+  /// (Rollout::steps) under the converge horizon.
   int steps() const { return ds_.steps(); }
 
   const ArmModel* arm() const { return arm_.get(); }
@@ -112,7 +130,8 @@ class Problem {
   /// Scores a given joint path (n x (N + 1) postures [rad], column k at t_k; column 0 must be
   /// the start) exactly as a rollout is scored: the same sweep checks and contact model (a
   /// blocking model stops the arm where the path first touches), the same reward against the
-  /// first profile, the same success rule. Planners that propose paths use this, so no method
+  /// first profile, the same success rule, the same horizon (under converge the path ends once
+  /// settled at the goal after T). Planners that propose paths use this, so no method
   /// scores on its own. The result lives in ws.rollout. Allocation-free.
   const Rollout& evaluatePath(const Eigen::Ref<const Eigen::MatrixXd>& path,
                               ProblemWorkspace& ws) const;

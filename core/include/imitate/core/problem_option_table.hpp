@@ -11,7 +11,8 @@
 
 namespace imitate {
 
-/// dt, settle_time, alpha, beta, ds_mode, stop_at_contact (DsOptions::isValid uses it).
+/// dt, alpha, beta, horizon, settle_time, max_settle_time, settle_tolerance, settle_speed,
+/// ds_mode, stop_at_contact (DsOptions::isValid uses it).
 const OptionTable<DsOptions>& dsOptionTable();
 /// c1, c2, c3, scale_final_by_steps (RewardOptions::isValid uses it).
 const OptionTable<RewardOptions>& rewardOptionTable();

@@ -4,7 +4,9 @@
 // unadapted model), |.| the Euclidean norm. The paper writes the final-distance term inside the
 // sum over t, which only rescales c2: here it is counted once, and `scale_final_by_steps`
 // multiplies it by N to match the printed form. The penetration term exists only with the
-// penalty contact model.
+// penalty contact model. N is the number of steps the rollout used: all of the horizon under
+// the fixed horizon, up to the settling step under the converge horizon (Problem passes only the
+// used columns).
 #pragma once
 
 #include <Eigen/Core>

@@ -6,7 +6,7 @@
 //   demos: {count: 26, seed: 1}      # synthetic demonstrator; or {csv: demos.csv} (the
 //                                    #   model is then learned from that file)
 //   model: {components: 6, samples: 100, init: slices}   # or {file: model.json}
-//   problem: {contact: block, dt: 0.02, settle_time: 1.0, alpha: 8, beta: 2,
+//   problem: {contact: block, dt: 0.02, alpha: 8, beta: 2, horizon: fixed, settle_time: 1.0,
 //             success_epsilon: 0.01, c1: 0.05, c2: 20, c3: 200}   # any key of
 //                                    #   problemSetupOptionTable() (problem_options.hpp)
 //   starts: all                      # or {indices: [1, 9, 16]}, {line: {from: [x,y,z],
