@@ -27,10 +27,11 @@ struct Fixture {
     const Eigen::VectorXd start = scene.task.startPostures(scene.arm)[14];
     const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
     problem = std::make_shared<const Problem>(std::make_shared<const ArmModel>(scene.arm), model,
-                                              ProblemOptions{}, start, goal,
+                                              ProblemOptions::paper(), start, goal,
                                               std::make_shared<const SceneContactModel>(world));
-    free_problem = std::make_shared<const Problem>(std::make_shared<const ArmModel>(scene.arm),
-                                                   model, ProblemOptions{}, start, goal, nullptr);
+    free_problem =
+        std::make_shared<const Problem>(std::make_shared<const ArmModel>(scene.arm), model,
+                                        ProblemOptions::paper(), start, goal, nullptr);
     mu = problem->initialParameters();
     Rng rng(1);
     for (int i = 0; i < mu.size(); ++i) mu[i] += 0.05 * rng.normal();

@@ -200,7 +200,7 @@ void BM_Rollout(benchmark::State& state) {
   const int obstacles = static_cast<int>(state.range(1));
   std::shared_ptr<const ContactModel> contact;
   if (obstacles > 0) contact = std::make_shared<SceneContactModel>(worldWith(obstacles));
-  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{},
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions::paper(),
                   f.task.startPostures(f.arm)[start], f.task.goalPosture(f.arm), contact);
   auto ws = p.makeWorkspace();
   const std::vector<Eigen::MatrixXd> noise = explorationNoise(p, 3);
@@ -239,8 +239,8 @@ void BM_RolloutAllStarts(benchmark::State& state) {
   std::vector<std::unique_ptr<ProblemWorkspace>> workspaces;
   for (const auto& start : f.task.startPostures(f.arm)) {
     problems.push_back(std::make_unique<Problem>(std::make_shared<const ArmModel>(f.arm), f.model,
-                                                 ProblemOptions{}, start, f.task.goalPosture(f.arm),
-                                                 contact));
+                                                 ProblemOptions::paper(), start,
+                                                 f.task.goalPosture(f.arm), contact));
     workspaces.push_back(problems.back()->makeWorkspace());
   }
   const std::vector<Eigen::MatrixXd> noise = explorationNoise(*problems[0], 4);
@@ -268,7 +268,7 @@ void BM_RolloutSteps(benchmark::State& state) {
   const int obstacles = static_cast<int>(state.range(1));
   std::shared_ptr<const ContactModel> contact;
   if (obstacles > 0) contact = std::make_shared<SceneContactModel>(worldWith(obstacles));
-  ProblemOptions o;
+  ProblemOptions o = ProblemOptions::paper();
   o.ds.dt = (f.model.duration + o.ds.settle_time) / steps_wanted;
   const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, o,
                   f.task.startPostures(f.arm)[11], f.task.goalPosture(f.arm), contact);
@@ -308,7 +308,7 @@ void BM_PandaRollout(benchmark::State& state) {
     world = std::make_shared<const CollisionWorld>(f.scene);
     contact = std::make_shared<SceneContactModel>(world);
   }
-  const Problem p(std::make_shared<const ArmModel>(f.scene.arm), f.model, ProblemOptions{},
+  const Problem p(std::make_shared<const ArmModel>(f.scene.arm), f.model, ProblemOptions::paper(),
                   f.scene.task.startPostures(f.scene.arm)[start],
                   f.scene.task.goalPosture(f.scene.arm), contact);
   auto ws = p.makeWorkspace();

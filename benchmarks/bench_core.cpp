@@ -22,7 +22,7 @@ const Fixture& fixture() {
 
 void BM_DsRollout200(benchmark::State& state) {
   const auto& f = fixture();
-  const ModulatedDs ds(DsOptions{}, f.arm.limits(), f.model.duration);
+  const ModulatedDs ds(DsOptions::paper(), f.arm.limits(), f.model.duration);
   const Gmr gmr(f.model.gmm);
   const GmrTable tab = gmr.table(ds.controlTimes());
   Eigen::MatrixXd profile(4, ds.steps());
@@ -41,8 +41,8 @@ BENCHMARK(BM_DsRollout200);
 
 void BM_GmrProfile(benchmark::State& state) {
   const auto& f = fixture();
-  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{}, f.start,
-                  f.goal);
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions::paper(),
+                  f.start, f.goal);
   Eigen::MatrixXd out(p.dim(), p.steps());
   for (auto _ : state) {
     p.profile(p.initialParameters(), out);
@@ -53,8 +53,8 @@ BENCHMARK(BM_GmrProfile);
 
 void BM_ProblemEvaluateNoContact(benchmark::State& state) {
   const auto& f = fixture();
-  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions{}, f.start,
-                  f.goal);
+  const Problem p(std::make_shared<const ArmModel>(f.arm), f.model, ProblemOptions::paper(),
+                  f.start, f.goal);
   auto ws = p.makeWorkspace();
   for (auto _ : state)
     benchmark::DoNotOptimize(p.evaluate(p.initialParameters(), *ws).reward.total);

@@ -108,6 +108,11 @@ class Evaluator:
         self.proc.wait()
 
 
+# The paper protocol's DS options (experiments/specs/paper.yaml): the starts' calibration (the DS
+# alone fails from 1-16) and the README's table are for them, not the library defaults.
+PAPER_FLAGS = ["--dt=0.02", "--alpha=8", "--beta=2", "--horizon=fixed", "--settle-time=1"]
+
+
 def problem_description(imitate, start, extra):
     with tempfile.NamedTemporaryFile(suffix=".json") as f:
         subprocess.run([imitate, "problem", "--start-index", str(start), "--out", f.name] + extra,
@@ -237,10 +242,16 @@ def main():
                     help="std of the start perturbation of COBYLA / Nelder-Mead [rad/s]")
     ap.add_argument("--problem-flag", action="append", default=[],
                     help="extra flag for imitate problem/evaluate/adapt, e.g. --problem-flag=--contact=penalty")
+    ap.add_argument("--library-defaults", action="store_true",
+                    help="use the library's DS defaults instead of the paper protocol's "
+                         "(" + " ".join(PAPER_FLAGS) + ", the calibration the README table "
+                         "was measured with)")
     ap.add_argument("--ours-set", action="append", default=[], metavar="ALG=KEY=VALUE",
                     help="--set KEY=VALUE for the project's runs of ALG (default: none)")
     ap.add_argument("--json", help="write every run's count here")
     a = ap.parse_args()
+    if not a.library_defaults:
+        a.problem_flag = PAPER_FLAGS + a.problem_flag
     starts = [int(s) for s in a.starts.split(",")]
     algorithms = a.algorithms.split(",")
     fractions = [float(f) for f in a.step_fractions.split(",")]

@@ -19,7 +19,8 @@
 namespace imitate {
 
 struct NacOptions {
-  /// Policy std as a multiple of the GMR std (eq. 7). Tuned on the default scene (seeds 1-4,
+  /// Policy std as a multiple of the GMR std (eq. 7). Tuned on the default scene with the paper
+  /// protocol's DS options (dt 0.02 s; seeds 1-4,
   /// 10,000-trial cap, window 3): with alpha_learn 0.1, scale 1 needs ~1,700 trials at start 9,
   /// 2 ~270, 3 ~110, and none of them succeeds below start 8 (the arm meets the plate early and
   /// the final distance barely changes); scale 5 with alpha_learn 1 succeeds from starts 1-7 too

@@ -37,7 +37,8 @@ struct PagmoOptions {
   /// rule. isotropic=false is the former default: exploration 1.5 x the RMS std of the GMM's
   /// covariances, 0.15 rad/s on the default scene (sigma0 0.073, ~3.4x smaller), which took a
   /// median of 58 evaluations to success at start 1 against 11 for the reference CMA-ES; 1.5 was
-  /// tuned there (starts 3, 9, 16; seeds 1-12: median ~35 / 12 / 2.5 trials; 1 -> ~67 at 3).
+  /// tuned there (the paper protocol's DS options, dt 0.02 s; starts 3, 9, 16; seeds 1-12: median
+  /// ~35 / 12 / 2.5 trials; 1 -> ~67 at 3).
   ExplorationOptions explore{1.5, true, 0.5};
   double bound_radius = 1.0;  ///< box: initial means +- radius [rad/s] (> 0)
   int population = 0;         ///< individuals per generation; 0: 4 + floor(3 ln P) (>= 5)

@@ -19,7 +19,8 @@
 namespace imitate {
 
 struct PibbOptions {
-  /// Sigma_0. Tuned on the default scene (starts 3, 9, 16; seeds 1-12): 1.5 with floor 0.5 ->
+  /// Sigma_0. Tuned on the default scene with the paper protocol's DS options (dt 0.02 s; starts
+  /// 3, 9, 16; seeds 1-12): 1.5 with floor 0.5 ->
   /// median 51 / 4.5 / 1 trials; 3 -> fewer trials at start 3 but a larger deviation.
   ExplorationOptions explore{1.5, false, 0.1};
   int population = 10;            ///< rollouts per update (>= 2)

@@ -19,7 +19,8 @@
 namespace imitate {
 
 struct PowerOptions {
-  /// Sigma. Tuned on the default scene (starts 3, 9, 16; seeds 1-12): 1.5 with importance 5 ->
+  /// Sigma. Tuned on the default scene with the paper protocol's DS options (dt 0.02 s; starts
+  /// 3, 9, 16; seeds 1-12): 1.5 with importance 5 ->
   /// median 41.5 / 5 / 1 trials; 1 -> 150 at start 3; 3 -> a much larger deviation.
   ExplorationOptions explore{1.5, false, 0.1};
   int importance = 5;  ///< rollouts kept for importance sampling (>= 1; 10: start 3 ~1.5x slower)
