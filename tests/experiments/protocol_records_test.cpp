@@ -10,7 +10,9 @@
 // consolidated code's records except for the renamed reward_parts.final_distance (now goal_term),
 // the renamed and completed spec.problem keys, the spec hash (now FNV-1a), and NLopt's
 // final_objective after a forced stop (NLopt's minf, unreliable there, is now the best trial's
-// objective); it was then regenerated.
+// objective); it was then regenerated. Issue 17's DS options (horizon, max_settle_time,
+// settle_tolerance, settle_speed) added keys to the header's spec.problem, and so changed the
+// spec hash: only those two header fields were regenerated; every cell record stayed equal.
 #include <gtest/gtest.h>
 
 #include <filesystem>
