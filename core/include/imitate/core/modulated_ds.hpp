@@ -8,6 +8,11 @@
 //   pos  += dt L(pos, cmd) cmd, clamped to the limits
 // gamma(t) = max((T - t) / T, 0)^2: the intent of eq. 11 (Fig. 4), 1 at t = 0 and 0 from T on.
 // The paper's per-step gains in [0, 1] are alpha dt and beta dt here.
+//
+// The horizon: under DsHorizon::kConverge (the default) a run ends once, at or after T, it has
+// settled at the goal (DsOptions::settle_tolerance, settle_speed), at most max_settle_time
+// beyond T; steps() is that cap, and the columns after the settling step hold the posture at
+// rest. DsHorizon::kFixed runs exactly settle_time beyond T (the paper's protocol).
 #pragma once
 
 #include <Eigen/Core>
