@@ -61,7 +61,9 @@ bool contactStep(const ContactModel& contact, ContactWorkspace& cws,
 DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
                             const Eigen::Ref<const Eigen::VectorXd>& start,
                             const Eigen::Ref<const Eigen::VectorXd>& goal, DsWorkspace& ws,
-                            const ContactModel* contact, ContactWorkspace* contact_ws) const {
+                            const ContactModel* contact, ContactWorkspace* contact_ws,
+                            const VelocityFilter* filter,
+                            VelocityFilterWorkspace* filter_ws) const {
   const int n = dim();
   checkSize("ModulatedDs::run profile rows", n, profile.rows());
   checkSize("ModulatedDs::run profile cols (steps)", steps_, profile.cols());
@@ -71,6 +73,8 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
   checkSize("ModulatedDs::run workspace dim", n, ws.vel.size());
   checkArgument(contact == nullptr || contact_ws != nullptr,
                 "ModulatedDs::run: a contact model needs its workspace");
+  checkArgument(filter == nullptr || filter_ws != nullptr,
+                "ModulatedDs::run: a velocity filter needs its workspace");
 
   const double dt = options_.dt, alpha = options_.alpha, beta = options_.beta;
   Trajectory& tr = ws.traj;
@@ -104,6 +108,7 @@ DsRunStats ModulatedDs::run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
       // Beyond T the GMR only extrapolates: the profile-only ablation stops there.
       ws.cmd.setZero();
     }
+    if (filter) filter->filter(*filter_ws, t, pos, ws.cmd);
     for (int i = 0; i < n; ++i) {
       double qi = pos[i] + dt * limits_.factor(i, pos[i], ws.cmd[i], goal[i]) * ws.cmd[i];
       ws.next[i] = std::min(limits_.upper[i], std::max(limits_.lower[i], qi));

@@ -38,6 +38,7 @@ ProblemWorkspace::ProblemWorkspace(const Problem& p)
     : profile(p.dim(), p.steps()), ds(p.dim(), p.steps()) {
   rollout.traj.resize(p.dim(), p.steps());
   if (p.contact()) contact = p.contact()->makeWorkspace();
+  if (p.velocityFilter()) filter = p.velocityFilter()->makeWorkspace();
   if (p.arm()) {
     arm = std::make_unique<ArmData>(*p.arm());
     if (p.options().record_hand_path) rollout.hand.resize(3, p.steps() + 1);
@@ -46,7 +47,8 @@ ProblemWorkspace::ProblemWorkspace(const Problem& p)
 
 Problem::Problem(std::shared_ptr<const ArmModel> arm, VelocityModel model, ProblemOptions options,
                  Eigen::VectorXd start, Eigen::VectorXd goal,
-                 std::shared_ptr<const ContactModel> contact)
+                 std::shared_ptr<const ContactModel> contact,
+                 std::shared_ptr<const VelocityFilter> filter)
     : arm_(std::move(arm)),
       model_(std::move(model)),
       options_(validated(options)),
@@ -54,7 +56,8 @@ Problem::Problem(std::shared_ptr<const ArmModel> arm, VelocityModel model, Probl
       ds_(options_.ds, limitsFor(arm_.get(), model_.outputDim()), model_.duration),
       start_(std::move(start)),
       goal_(std::move(goal)),
-      contact_(std::move(contact)) {
+      contact_(std::move(contact)),
+      filter_(std::move(filter)) {
   const int n = dim();
   checkSize("Problem start", n, start_.size());
   checkSize("Problem goal", n, goal_.size());
@@ -86,6 +89,12 @@ Problem::Problem(std::shared_ptr<const ArmModel> arm, VelocityModel model, Probl
   for (int k = 0; k < mu.rows(); ++k) initial_.segment(k * n, n) = mu.row(k).transpose();
   first_profile_.resize(n, steps());
   table_.profile(mu, first_profile_);
+}
+
+Problem Problem::withVelocityFilter(std::shared_ptr<const VelocityFilter> filter) const {
+  Problem p = *this;
+  p.filter_ = std::move(filter);
+  return p;
 }
 
 std::vector<std::string> Problem::parameterNames() const {
@@ -121,8 +130,8 @@ void Problem::profile(const Eigen::Ref<const Eigen::VectorXd>& params,
 const Rollout& Problem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& params,
                                  ProblemWorkspace& ws) const {
   profile(params, ws.profile);
-  const DsRunStats stats =
-      ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
+  const DsRunStats stats = ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(),
+                                   ws.contact.get(), filter_.get(), ws.filter.get());
   finish(stats, ws);
   return ws.rollout;
 }
@@ -134,15 +143,16 @@ const Rollout& Problem::evaluate(const Eigen::Ref<const Eigen::VectorXd>& params
   checkSize("Problem exploration cols", steps(), exploration.cols());
   profile(params, ws.profile);
   ws.profile += exploration;
-  const DsRunStats stats =
-      ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
+  const DsRunStats stats = ds_.run(ws.profile, start_, goal_, ws.ds, contact_.get(),
+                                   ws.contact.get(), filter_.get(), ws.filter.get());
   finish(stats, ws);
   return ws.rollout;
 }
 
 const Rollout& Problem::evaluateProfile(const Eigen::Ref<const Eigen::MatrixXd>& prof,
                                         ProblemWorkspace& ws) const {
-  const DsRunStats stats = ds_.run(prof, start_, goal_, ws.ds, contact_.get(), ws.contact.get());
+  const DsRunStats stats = ds_.run(prof, start_, goal_, ws.ds, contact_.get(), ws.contact.get(),
+                                   filter_.get(), ws.filter.get());
   finish(stats, ws);
   return ws.rollout;
 }

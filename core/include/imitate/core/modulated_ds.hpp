@@ -15,6 +15,7 @@
 
 #include "imitate/core/arm_model.hpp"
 #include "imitate/core/contact_model.hpp"
+#include "imitate/core/velocity_filter.hpp"
 
 namespace imitate {
 
@@ -79,13 +80,15 @@ class ModulatedDs {
   double gamma(double t) const;
 
   /// Runs from `start` to `goal` (dim n) under the modulation `profile` (n x N, column k at
-  /// t_k) into ws.traj. `contact` (with its workspace) may veto or report each step.
-  /// Allocation-free.
+  /// t_k) into ws.traj. `contact` (with its workspace) may veto or report each step. `filter`
+  /// (with its workspace), when given, reshapes each step's command after the DS formed it and
+  /// before L and the contact step. Allocation-free when the filter is.
   DsRunStats run(const Eigen::Ref<const Eigen::MatrixXd>& profile,
                  const Eigen::Ref<const Eigen::VectorXd>& start,
                  const Eigen::Ref<const Eigen::VectorXd>& goal, DsWorkspace& ws,
-                 const ContactModel* contact = nullptr,
-                 ContactWorkspace* contact_ws = nullptr) const;
+                 const ContactModel* contact = nullptr, ContactWorkspace* contact_ws = nullptr,
+                 const VelocityFilter* filter = nullptr,
+                 VelocityFilterWorkspace* filter_ws = nullptr) const;
 
   /// Replays a given joint path (n x (N + 1) postures [rad], column k at t_k, column 0 the start)
   /// into ws.traj with the same contact handling as run(): each step's motion goes through

@@ -17,6 +17,7 @@
 #include "imitate/core/gmr.hpp"
 #include "imitate/core/modulated_ds.hpp"
 #include "imitate/core/reward.hpp"
+#include "imitate/core/velocity_filter.hpp"
 #include "imitate/core/velocity_model.hpp"
 
 namespace imitate {
@@ -53,15 +54,22 @@ class ProblemWorkspace {
   DsWorkspace ds;
   std::unique_ptr<ContactWorkspace> contact;
   std::unique_ptr<ArmData> arm;
+  std::unique_ptr<VelocityFilterWorkspace> filter;  ///< null without a velocity filter
 };
 
 class Problem {
  public:
   /// Throws InputError when the start or goal lies outside the joint limits or inside an
-  /// obstacle, and std::invalid_argument for size mismatches or invalid options.
+  /// obstacle, and std::invalid_argument for size mismatches or invalid options. `filter`, when
+  /// given, reshapes every rollout's DS command (velocity_filter.hpp); scoring is unchanged.
   Problem(std::shared_ptr<const ArmModel> arm, VelocityModel model, ProblemOptions options,
           Eigen::VectorXd start, Eigen::VectorXd goal,
-          std::shared_ptr<const ContactModel> contact = nullptr);
+          std::shared_ptr<const ContactModel> contact = nullptr,
+          std::shared_ptr<const VelocityFilter> filter = nullptr);
+
+  /// The same Problem (arm, model, options, start, goal, contact model) whose rollouts run
+  /// through `filter` (null: none).
+  Problem withVelocityFilter(std::shared_ptr<const VelocityFilter> filter) const;
 
   int dim() const { return model_.outputDim(); }
   int components() const { return model_.gmm.size(); }
@@ -80,6 +88,8 @@ class Problem {
   const Eigen::VectorXd& start() const { return start_; }
   const Eigen::VectorXd& goal() const { return goal_; }
   const ContactModel* contact() const { return contact_.get(); }
+  /// The rollouts' velocity filter, null if none.
+  const VelocityFilter* velocityFilter() const { return filter_.get(); }
   /// The first trial's profile m1 (n x N), the reference of the reward's deviation term.
   const Eigen::MatrixXd& firstProfile() const { return first_profile_; }
 
@@ -132,6 +142,7 @@ class Problem {
   Eigen::VectorXd start_, goal_, initial_;
   Eigen::MatrixXd first_profile_;
   std::shared_ptr<const ContactModel> contact_;
+  std::shared_ptr<const VelocityFilter> filter_;
 };
 
 }  // namespace imitate
