@@ -27,6 +27,8 @@ const char* toString(Status s) {
       return "failure";
     case Status::kCancelled:
       return "cancelled";
+    case Status::kStalled:
+      return "stalled";
   }
   return "unknown";
 }

@@ -25,6 +25,9 @@ enum class Status {
   kNoSolution,       ///< the method found nothing usable (e.g. a planner found no path)
   kFailure,          ///< the method failed (a solver error, a numerical failure)
   kCancelled,        ///< stopped from outside (Budget::cancel), e.g. on SIGINT
+  /// A reactive method came to rest short of the goal without contact (a local minimum of DS
+  /// modulation: a concave pocket, the arm's links against a plate); the properties say where.
+  kStalled,
 };
 const char* toString(Status s);
 
