@@ -26,6 +26,7 @@ imitate_add_library(collision
     src/scene_json.cpp
     src/collision_world.cpp
     src/scene_contact.cpp
+    src/modulation.cpp
     src/urdf_arm.cpp
     src/urdf_xml.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp

@@ -19,3 +19,6 @@ target_link_libraries(collision_world_test PRIVATE imitate_alloc_counter)
 target_link_libraries(collision_scene_contact_test PRIVATE imitate_alloc_counter)
 target_link_libraries(collision_problem_allocation_test PRIVATE imitate_alloc_counter)
 imitate_add_test(collision_urdf_arm_test SOURCES urdf_arm_test.cpp LIBS imitate::collision)
+imitate_add_test(collision_modulation_test SOURCES modulation_test.cpp
+  LIBS imitate::collision imitate_test_support)
+target_link_libraries(collision_modulation_test PRIVATE imitate_alloc_counter)
