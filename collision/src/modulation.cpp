@@ -29,6 +29,8 @@ const OptionTable<ModulationOptions>& modulationOptionTable() {
            "Least-squares weight of the link points");
     t.real("damping", &ModulationOptions::damping, R::above(0.0), "m",
            "lambda of the damped least squares back to joint velocities");
+    t.real("tangent_gain", &ModulationOptions::tangent_gain, R::closed(0.0, 1.0), "",
+           "Factor on D's tangential stretch 1 + 1/Gamma^(1/rho) (1: the paper's D)");
     t.real("goal_radius", &ModulationOptions::goal_radius, R::above(0.0), "m",
            "Fade-out radius about a point's goal position for obstacles next to it");
     return t;
@@ -112,7 +114,7 @@ void tangentBasis(const Eigen::Vector3d& n, Eigen::Vector3d& e1, Eigen::Vector3d
 }  // namespace
 
 Eigen::Vector3d modulateVelocity(const ObstacleSample* samples, int count, const Eigen::Vector3d& v,
-                                 double rho) {
+                                 double rho, double tangent_gain) {
   Eigen::Vector3d out = v;
   double max_s = 0.0;
   for (int i = 0; i < count; ++i) {
@@ -127,7 +129,7 @@ Eigen::Vector3d modulateVelocity(const ObstacleSample* samples, int count, const
     }
     if (w <= 0.0) continue;
     const double s = si.fade * w / std::pow(si.gamma, 1.0 / rho);
-    max_s = std::max(max_s, s);
+    max_s = std::max(max_s, tangent_gain * s);
     Eigen::Matrix3d E;
     Eigen::Vector3d e1, e2;
     tangentBasis(si.normal, e1, e2);
@@ -136,8 +138,8 @@ Eigen::Vector3d modulateVelocity(const ObstacleSample* samples, int count, const
     E.col(2) = e2;
     Eigen::Vector3d c = E.partialPivLu().solve(out);
     if (c[0] < 0.0) c[0] *= 1.0 - s;  // toward the obstacle: the radial part shrinks
-    c[1] *= 1.0 + s;
-    c[2] *= 1.0 + s;
+    c[1] *= 1.0 + tangent_gain * s;
+    c[2] *= 1.0 + tangent_gain * s;
     out = E * c;
   }
   const double cap = (1.0 + max_s) * v.norm(), speed = out.norm();
@@ -152,7 +154,8 @@ Eigen::Vector3d modulatePoint(const std::vector<Obstacle>& obstacles, const Eige
   samples.reserve(obstacles.size());
   for (const Obstacle& o : obstacles)
     samples.push_back(sampleObstacle(o, x, radius + options.margin, options));
-  return modulateVelocity(samples.data(), static_cast<int>(samples.size()), v, options.rho);
+  return modulateVelocity(samples.data(), static_cast<int>(samples.size()), v, options.rho,
+                          options.tangent_gain);
 }
 
 std::vector<ControlPoint> armControlPoints(const ArmModel& arm, const ArmGeometry& geometry,
@@ -324,7 +327,8 @@ void ModulationFilter::filter(VelocityFilterWorkspace& base, double t,
     jacobianAt(ws.data, p.body, x, ws.J);
     Eigen::Vector3d v = Eigen::Vector3d::Zero();
     for (int i = 0; i < n; ++i) v += ws.J.col(i) * cmd[i];
-    const Eigen::Vector3d e = modulateVelocity(ws.samples.data(), no, v, options_.rho) - v;
+    const Eigen::Vector3d e =
+        modulateVelocity(ws.samples.data(), no, v, options_.rho, options_.tangent_gain) - v;
     if (e.squaredNorm() == 0.0) continue;
     if (!any) {
       ws.A.setZero();

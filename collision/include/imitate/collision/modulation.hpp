@@ -44,13 +44,18 @@ namespace imitate {
 struct ModulationOptions {
   double rho = 1.0;              ///< reactivity (the exponent 1/rho in D)
   double margin = 0.01;          ///< safety margin added to every obstacle [m]
-  double distance_scale = 0.05;  ///< l: Gamma = 1 + d / l near the surface [m]
-  double influence = 0.15;       ///< h: beyond this distance an obstacle has no effect [m]
+  double distance_scale = 0.02;  ///< l: Gamma = 1 + d / l near the surface [m]
+  double influence = 0.05;       ///< h: beyond this distance an obstacle has no effect [m]
   int points_per_link = 3;       ///< control points along each link capsule (ends included)
   double hand_weight = 1.0;      ///< least-squares weight of the hand point
   double link_weight = 1.0;      ///< least-squares weight of the link points
   double damping = 0.02;         ///< lambda of the damped least squares [m]
-  double goal_radius = 0.05;     ///< fade-out radius about a point's goal position [m]
+  double goal_radius = 0.1;      ///< fade-out radius about a point's goal position [m]
+  /// Factor on the tangential stretch: D's tangential eigenvalues are 1 + tangent_gain w /
+  /// Gamma^(1/rho). 1 is the paper's D. The arm's DS is second order (each step's command starts
+  /// from the velocity the last step took), so a stretch compounds from step to step there; the
+  /// modulation methods use 0 (tangential part kept, radial part shrunk: a non-expansive M).
+  double tangent_gain = 1.0;
   bool isValid(std::string* error) const;
 };
 const OptionTable<ModulationOptions>& modulationOptionTable();
