@@ -10,6 +10,7 @@ imitate_add_library(experiments
     src/problem_options.cpp
     src/method_registry.cpp
     src/hybrid_methods.cpp
+    src/modulation_methods.cpp
     src/problem_description.cpp
     src/experiment_spec.cpp
     src/record.cpp

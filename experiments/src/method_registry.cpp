@@ -5,6 +5,7 @@
 #include "imitate/baselines/baseline_registry.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/hybrid_methods.hpp"
+#include "imitate/experiments/modulation_methods.hpp"
 
 namespace imitate {
 
@@ -13,6 +14,7 @@ std::vector<std::string> methodNames() {
   for (const auto& n : adaptPolicyMethodNames()) names.push_back(n);
   for (const auto& n : baselineMethodNames()) names.push_back(n);
   for (const auto& n : hybridMethodNames()) names.push_back(n);
+  for (const auto& n : modulationMethodNames()) names.push_back(n);
   return names;
 }
 
@@ -50,6 +52,7 @@ std::unique_ptr<Method> makeMethod(const MethodSpec& spec) {
   }
   if (auto m = makeAdaptPolicyMethod(n, spec.options)) return m;
   if (auto m = makeHybridMethod(n, spec.options)) return m;
+  if (auto m = makeModulationMethod(n, spec.options)) return m;
   if (auto m = makeBaselineMethod(n, spec.options)) return m;
   throw InputError("unknown method '" + n + "'; valid: " + joined(methodNames()));
 }

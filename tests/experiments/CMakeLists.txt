@@ -20,3 +20,5 @@ imitate_add_test(experiments_method_options_test SOURCES method_options_test.cpp
 imitate_add_test(experiments_hybrid_methods_test SOURCES hybrid_methods_test.cpp LIBS imitate::experiments)
 imitate_add_test(experiments_panda_protocol_test SOURCES panda_protocol_test.cpp
   LIBS imitate::experiments nlohmann_json::nlohmann_json)
+imitate_add_test(experiments_modulation_methods_test SOURCES modulation_methods_test.cpp
+  LIBS imitate::experiments)
