@@ -7,7 +7,7 @@ import pytest
 import imitate
 
 STATUSES = {"success", "budget_exhausted", "time_limit", "converged", "invalid_start",
-            "invalid_goal", "no_solution", "failure", "cancelled"}
+            "invalid_goal", "no_solution", "failure", "cancelled", "stalled"}
 
 
 def small_options(name):
