@@ -13,3 +13,5 @@ imitate_add_benchmark(bench_core SOURCES bench_core.cpp LIBS imitate::core)
 imitate_add_benchmark(bench_collision SOURCES bench_collision.cpp LIBS imitate::collision)
 
 imitate_add_benchmark(bench_baselines SOURCES bench_baselines.cpp LIBS imitate::baselines)
+
+imitate_add_benchmark(bench_modulation SOURCES bench_modulation.cpp LIBS imitate::collision)
