@@ -6,7 +6,8 @@
 //                    orthonormal basis of the plane tangent to the obstacle's distance surface
 //                    (orthogonal to the outward normal n),
 //   D = diag(1 - w/Gamma^(1/rho), 1 + w/Gamma^(1/rho), 1 + w/Gamma^(1/rho)),
-// the radial eigenvalue set to 1 when v moves away from the obstacle (its r-coordinate >= 0).
+// the radial eigenvalue set to 1 when v moves away from the obstacle (its r-coordinate >= 0), the
+// tangential stretch scaled by tangent_gain (1: as written; the arm methods use 0).
 // Gamma_i(x) >= 1 outside the obstacle inflated by the point's radius and a safety margin:
 //   Gamma = 1 + d / (l (1 - d / h))  for 0 <= d < h,  Gamma = inf (M = I) for d >= h,
 // d the distance to the inflated surface, l the distance scale, h the influence distance. Several
