@@ -16,6 +16,7 @@ option(IMITATE_BUILD_BENCHMARKS "Build the Google Benchmark executables" ON)
 option(IMITATE_WERROR "Treat warnings in project code as errors" ON)
 option(IMITATE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(IMITATE_BUILD_PYTHON "Build the Python module (pybind11) and its pytest suite" ON)
+option(IMITATE_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
 
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -39,6 +40,16 @@ if(IMITATE_SANITIZE)
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(IMITATE_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "IMITATE_BUILD_FUZZERS needs clang (libFuzzer), not "
+      "${CMAKE_CXX_COMPILER_ID}: configure with -DCMAKE_CXX_COMPILER=clang++-14, or use the asan "
+      "preset (Debian: apt-get install clang-14 libfuzzer-14-dev)")
+  endif()
+  # The libraries get libFuzzer's coverage instrumentation (imitate_add_library), the harnesses
+  # link its runtime; the tests need neither.
+  set(IMITATE_FUZZ_COVERAGE_FLAGS -fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 CONFIG REQUIRED)
 find_package(nlohmann_json 3 CONFIG REQUIRED)
@@ -61,6 +72,11 @@ if(IMITATE_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
 
+# fuzz/: the parsers' entry points (the fuzzers' and the regression replay test's), the
+# harnesses themselves with IMITATE_BUILD_FUZZERS.
+if(IMITATE_BUILD_TESTS OR IMITATE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()
 if(IMITATE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -24,6 +24,9 @@ function(imitate_add_library name)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   imitate_warnings(${target})
+  if(IMITATE_FUZZ_COVERAGE_FLAGS)
+    target_compile_options(${target} PRIVATE ${IMITATE_FUZZ_COVERAGE_FLAGS})
+  endif()
   install(TARGETS ${target} EXPORT imitateTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -11,6 +11,9 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libtbb-dev
   libopenmpi-dev openmpi-bin gnuplot-nox libpagmo-dev
   clang-format
+  # the asan preset (ASan + UBSan build and the libFuzzer harnesses, scripts/fuzz.sh): clang 14
+  # with its sanitizer runtimes (only recommended by clang-14, so named here) and libFuzzer
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev
   liburdfdom-dev libtinyxml2-dev
   # the Python module (python/) and its tests
   pybind11-dev python3-dev python3-numpy python3-pytest
