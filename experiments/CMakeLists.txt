@@ -51,6 +51,15 @@ if(NOT IMITATE_GIT_REVISION)
 endif()
 set_source_files_properties(src/runner.cpp PROPERTIES COMPILE_DEFINITIONS IMITATE_GIT_REVISION="${IMITATE_GIT_REVISION}")
 
+# The `imitate evaluate` line parser, shared with its fuzzer (fuzz/).
+add_library(imitate_evaluate_line STATIC cli/evaluate_line.cpp)
+target_include_directories(imitate_evaluate_line PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(imitate_evaluate_line PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+imitate_warnings(imitate_evaluate_line)
+if(IMITATE_FUZZ_COVERAGE_FLAGS)
+  target_compile_options(imitate_evaluate_line PRIVATE ${IMITATE_FUZZ_COVERAGE_FLAGS})
+endif()
+
 add_executable(imitate
   cli/main.cpp
   cli/cli_common.cpp
@@ -64,7 +73,7 @@ if(MPI_CXX_FOUND)
   target_link_libraries(imitate_experiments PRIVATE MPI::MPI_CXX)
   target_compile_definitions(imitate_experiments PRIVATE IMITATE_WITH_MPI)
 endif()
-target_link_libraries(imitate PRIVATE imitate::experiments CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(imitate PRIVATE imitate::experiments imitate_evaluate_line CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 imitate_warnings(imitate)
 if(MPI_CXX_FOUND)
   target_link_libraries(imitate PRIVATE MPI::MPI_CXX)

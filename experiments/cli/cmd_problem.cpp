@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "cli_common.hpp"
+#include "evaluate_line.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/trajectory_io.hpp"
 
@@ -31,114 +32,15 @@ struct Job {
   std::string line;
 };
 
-// The length of the UTF-8 sequence that the lead byte `c` starts (0: it starts none), and the
-// range its second byte must lie in (RFC 3629: no overlong forms, no surrogates, <= U+10FFFF).
-size_t utf8SequenceLength(unsigned char c, unsigned& lo, unsigned& hi) {
-  lo = 0x80;
-  hi = 0xBF;
-  if (c < 0x80) return 1;
-  if (c >= 0xC2 && c <= 0xDF) return 2;
-  if (c == 0xE0) {
-    lo = 0xA0;
-    return 3;
-  }
-  if (c == 0xED) {
-    hi = 0x9F;
-    return 3;
-  }
-  if (c >= 0xE1 && c <= 0xEF) return 3;
-  if (c == 0xF0) {
-    lo = 0x90;
-    return 4;
-  }
-  if (c == 0xF4) {
-    hi = 0x8F;
-    return 4;
-  }
-  if (c >= 0xF1 && c <= 0xF3) return 4;
-  return 0;
-}
-
-// `text` with every byte that is not part of well-formed UTF-8 written as \xNN, so an error
-// message quoting a bad line is itself valid text.
-std::string printableUtf8(const std::string& text) {
-  static const char* kHex = "0123456789abcdef";
-  std::string out;
-  size_t i = 0;
-  while (i < text.size()) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    unsigned lo = 0, hi = 0;
-    const size_t len = utf8SequenceLength(c, lo, hi);
-    bool ok = len > 0 && i + len <= text.size();
-    for (size_t k = 1; ok && k < len; ++k) {
-      const auto b = static_cast<unsigned char>(text[i + k]);
-      ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
-    }
-    if (ok) {
-      out.append(text, i, len);
-      i += len;
-    } else {
-      out += "\\x";
-      out += kHex[c >> 4];
-      out += kHex[c & 0xF];
-      ++i;
-    }
-  }
-  return out;
-}
-
-// One answer as one line of text. The replace handler makes the dump total: no answer can end
-// the session (a path given on the command line may hold any bytes).
-std::string answerText(const nlohmann::json& answer) {
-  return answer.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
 // One input line -> one output object. Never throws.
 nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::string& line,
                             long seq, const std::string& trajectory_dir) {
   nlohmann::json id = nullptr;
   try {
-    nlohmann::json in;
-    try {
-      in = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& e) {
-      return {
-          {"id", nullptr}, {"line", seq}, {"error", "malformed JSON: " + printableUtf8(e.what())}};
-    }
-    nlohmann::json params;
-    if (in.is_array()) {
-      params = in;
-    } else if (in.is_object()) {
-      if (in.contains("id")) id = in["id"];
-      if (!in.contains("params"))
-        return {{"id", id}, {"line", seq}, {"error", "missing field 'params'"}};
-      params = in["params"];
-    } else {
-      return {{"id", nullptr},
-              {"line", seq},
-              {"error", "expected {\"id\": ..., \"params\": [...]} or an array"}};
-    }
-    if (!params.is_array())
-      return {{"id", id}, {"line", seq}, {"error", "'params' must be an array of numbers"}};
-    if (static_cast<int>(params.size()) != p.parameterCount())
-      return {{"id", id},
-              {"line", seq},
-              {"error", "wrong parameter count: expected " + std::to_string(p.parameterCount()) +
-                            " (K x n = " + std::to_string(p.components()) + " x " +
-                            std::to_string(p.dim()) + "), got " + std::to_string(params.size())}};
-    Eigen::VectorXd x(p.parameterCount());
-    for (int i = 0; i < x.size(); ++i) {
-      if (!params[i].is_number())
-        return {{"id", id},
-                {"line", seq},
-                {"error", "params[" + std::to_string(i) + "] is not a number"}};
-      x[i] = params[i].get<double>();
-      if (!std::isfinite(x[i]))
-        return {{"id", id},
-                {"line", seq},
-                {"error", "params[" + std::to_string(i) + "] is not finite"}};
-    }
-    const Rollout& r = p.evaluate(x, ws);
+    EvaluateRequest req = parseEvaluateLine(line, seq, p.parameterCount(), p.components(), p.dim());
+    if (!req.error.is_null()) return req.error;
+    id = req.id;
+    const Rollout& r = p.evaluate(req.params, ws);
     nlohmann::json out;
     out["id"] = id;
     out["reward"] = r.reward.total;

@@ -105,10 +105,14 @@ std::string describeProblem(const ProblemSetup& setup, const ResolvedProblem& rp
 }
 
 ProblemSetup setupFromDescription(const std::string& path) {
+  return setupFromDescriptionText(readText(path, "problem file"), path);
+}
+
+ProblemSetup setupFromDescriptionText(const std::string& text, const std::string& path) {
   json d;
   try {
-    d = json::parse(readText(path, "problem file"));
-  } catch (const json::parse_error& e) {
+    d = json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     throw InputError(path + ": malformed JSON: " + e.what());
   }
   auto need = [&](const char* key) -> const json& {

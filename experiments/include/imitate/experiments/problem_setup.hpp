@@ -81,6 +81,8 @@ std::string describeProblem(const ProblemSetup& setup, const ResolvedProblem& re
                             double bound_radius);
 /// Rebuilds the setup from a description file (`imitate evaluate --problem`); checks the hash.
 ProblemSetup setupFromDescription(const std::string& path);
+/// As setupFromDescription, from the file's text; `source` names it in messages.
+ProblemSetup setupFromDescriptionText(const std::string& text, const std::string& source);
 /// The content hash of a problem: FNV-1a 64 over its canonical description, as 16 hex digits.
 std::string problemHash(const ProblemSetup& setup, const ResolvedProblem& resolved);
 
