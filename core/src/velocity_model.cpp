@@ -69,7 +69,7 @@ VelocityModel velocityModelFromJson(const std::string& text, const std::string& 
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number like 1e999
     throw InputError(source + ": malformed JSON: " + e.what());
   }
   VelocityModel m;
