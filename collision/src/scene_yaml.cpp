@@ -262,7 +262,11 @@ void readStarts(Reader& r, const YAML::Node& node, ReachingTask& task, int dof) 
     task.line_to = r.vec3(r.required(line, "to", "starts.line.to"), "starts.line.to");
     const YAML::Node count = r.required(line, "count", "starts.line.count");
     task.line_count = r.integer(count, "starts.line.count");
-    if (task.line_count < 1) r.fail(count, "starts.line.count", "must be >= 1");
+    // Every start is solved (IK) and checked when the scene loads: a huge count would hang.
+    constexpr int kMaxLineStarts = 10000;
+    if (task.line_count < 1 || task.line_count > kMaxLineStarts)
+      r.fail(count, "starts.line.count",
+             "must be in [1, " + std::to_string(kMaxLineStarts) + "], got " + count.Scalar());
   } else if (const YAML::Node points = node["points"]) {
     r.sequence(points, "starts.points", [&](const YAML::Node& p, const std::string& field) {
       r.record(field, p);
