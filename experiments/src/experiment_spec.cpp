@@ -59,11 +59,24 @@ struct Ctx {
   }
 };
 
+// A mapping's key as text: a list, a mapping or a null as a key is an error, not a
+// yaml-cpp conversion exception.
+std::string keyText(const Ctx& c, const YAML::Node& key, const std::string& parent) {
+  if (!key.IsScalar())
+    throw InputError(c.where(key, parent.empty() ? "(top level)" : parent) +
+                     " has a key that is not a name (" +
+                     (key.IsSequence() ? "a list"
+                      : key.IsMap()    ? "a mapping"
+                                       : "empty") +
+                     ")");
+  return key.Scalar();
+}
+
 void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& field,
                const std::set<std::string>& allowed) {
   if (!map.IsMap()) throw InputError(c.where(map, field) + " must be a mapping");
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyText(c, kv.first, field);
     if (!allowed.count(key)) {
       std::string valid;
       for (const auto& a : allowed) valid += (valid.empty() ? "" : ", ") + a;
@@ -235,7 +248,7 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
     const auto& table = problemSetupOptionTable();
     if (!p.IsMap()) throw InputError(c.where(p, "problem") + " must be a mapping");
     for (const auto& kv : p) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyText(c, kv.first, "problem");
       const std::string field = "problem." + key;
       if (!table.has(key))
         throw InputError(c.where(kv.first, field) + " is unknown; valid: " + table.keyList());
@@ -270,9 +283,10 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
         if (ms[i]["options"]) {
           const YAML::Node& o = ms[i]["options"];
           if (!o.IsMap()) throw InputError(c.where(o, f + ".options") + " must be a mapping");
-          for (const auto& kv : o)
-            m.options[kv.first.as<std::string>()] =
-                scalar<std::string>(c, kv.second, f + ".options." + kv.first.as<std::string>());
+          for (const auto& kv : o) {
+            const std::string key = keyText(c, kv.first, f + ".options");
+            m.options[key] = scalar<std::string>(c, kv.second, f + ".options." + key);
+          }
         }
       }
       try {

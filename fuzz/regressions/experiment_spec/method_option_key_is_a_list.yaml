@@ -1,0 +1,1 @@
+methods: [{name: nac, options: {[x]: 1}}]
