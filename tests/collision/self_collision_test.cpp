@@ -111,24 +111,33 @@ ArmGeometry spatialGeometry() {
   return g;
 }
 
+// Three uniform draws, z first, then y, then x: the order in which a call's arguments are
+// evaluated is unspecified (gcc: right to left, clang: left to right), and the counts measured
+// below come from gcc's order, so every compiler must draw in that one.
+Eigen::Vector3d uniform3(Rng& rng, double lx, double hx, double ly, double hy, double lz,
+                         double hz) {
+  const double z = rng.uniform(lz, hz);
+  const double y = rng.uniform(ly, hy);
+  const double x = rng.uniform(lx, hx);
+  return {x, y, z};
+}
+
 // Boxes, spheres and capsules spread over the spatial arm's reach.
 std::vector<Obstacle> spatialObstacles(std::uint64_t seed, int count) {
   Rng rng(seed);
   std::vector<Obstacle> obs;
   for (int k = 0; k < count; ++k) {
-    const Eigen::Vector3d c(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5), rng.uniform(0.15, 0.7));
-    const Eigen::Vector3d rpy(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const Eigen::Vector3d c = uniform3(rng, -0.5, 0.5, -0.5, 0.5, 0.15, 0.7);
+    const Eigen::Vector3d rpy = uniform3(rng, -1, 1, -1, 1, -1, 1);
     const std::string name = "o" + std::to_string(k);
     if (k % 3 == 0) {
-      obs.push_back(Obstacle::box(name, c,
-                                  Eigen::Vector3d(rng.uniform(0.02, 0.15), rng.uniform(0.02, 0.15),
-                                                  rng.uniform(0.02, 0.15)),
-                                  rpy));
+      obs.push_back(Obstacle::box(name, c, uniform3(rng, 0.02, 0.15, 0.02, 0.15, 0.02, 0.15), rpy));
     } else if (k % 3 == 1) {
       obs.push_back(Obstacle::sphere(name, c, rng.uniform(0.02, 0.08)));
     } else {
-      obs.push_back(
-          Obstacle::capsule(name, c, rng.uniform(0.01, 0.05), rng.uniform(0.02, 0.2), rpy));
+      const double length = rng.uniform(0.02, 0.2);  // as above: the last argument first
+      const double radius = rng.uniform(0.01, 0.05);
+      obs.push_back(Obstacle::capsule(name, c, radius, length, rpy));
     }
   }
   return obs;
@@ -240,7 +249,7 @@ std::vector<Eigen::Vector3d> shapePoints(const LinkShape& l, Rng& rng) {
         pts.push_back(l.pose * Eigen::Vector3d((c & 1 ? 1 : -1) * h.x(), (c & 2 ? 1 : -1) * h.y(),
                                                (c & 4 ? 1 : -1) * h.z()));
       for (int k = 0; k < 30; ++k) {  // random points on random faces
-        Eigen::Vector3d u(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        Eigen::Vector3d u = uniform3(rng, -1, 1, -1, 1, -1, 1);
         const int axis = k % 3;
         u[axis] = rng.uniform() < 0.5 ? -1.0 : 1.0;
         pts.push_back(l.pose * u.cwiseProduct(h));
@@ -481,8 +490,7 @@ TEST(SelfCollisionTest, BoxAndCylinderLinksAgainstASphereMatchPointDistances) {
     const int which = t % 2 ? kSlider : kWristCyl;
     const LinkShape& l = g.links[which];
     const Eigen::Isometry3d pose = bodyFrame(arm, d, l.body) * l.pose;
-    const Eigen::Vector3d local(rng.uniform(-0.12, 0.12), rng.uniform(-0.08, 0.08),
-                                rng.uniform(-0.1, 0.1));
+    const Eigen::Vector3d local = uniform3(rng, -0.12, 0.12, -0.08, 0.08, -0.1, 0.1);
     const double r = rng.uniform(0.005, 0.03);
     const std::vector<Obstacle> ball = {Obstacle::sphere("ball", pose * local, r)};
     const CollisionWorld w(arm, g, ball);
@@ -523,10 +531,9 @@ TEST(SelfCollisionTest, BoxAndCylinderLinksAgainstACapsuleMatchBruteForce) {
       return which == kSlider ? pointBoxSigned(p, 0.5 * l.size)
                               : pointCylinderSigned(p, l.radius, l.length);
     };
-    const Eigen::Vector3d c(rng.uniform(-0.12, 0.12), rng.uniform(-0.08, 0.08),
-                            rng.uniform(-0.1, 0.1));
-    const Eigen::Vector3d dir =
-        Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal()).normalized();
+    const Eigen::Vector3d c = uniform3(rng, -0.12, 0.12, -0.08, 0.08, -0.1, 0.1);
+    const double dz = rng.normal(), dy = rng.normal(), dx = rng.normal();  // as uniform3
+    const Eigen::Vector3d dir = Eigen::Vector3d(dx, dy, dz).normalized();
     const double len = rng.uniform(0.02, 0.15), r = rng.uniform(0.005, 0.03);
     const Eigen::Vector3d e1 = c - 0.5 * len * dir, e2 = c + 0.5 * len * dir;
     const double core = convexMin([&](double s) { return sdf(e1 + s * (e2 - e1)); }, 0.0, 1.0);
