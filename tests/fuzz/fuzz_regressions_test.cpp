@@ -16,6 +16,11 @@
 #include "entry_points.hpp"
 #include "imitate/core/error.hpp"
 
+namespace imitate::fuzz {
+// gtest names the parameter in test listings by this (not by its bytes, which hold addresses).
+void PrintTo(const Target& t, std::ostream* os) { *os << t.name; }
+}  // namespace imitate::fuzz
+
 namespace fs = std::filesystem;
 
 namespace {
