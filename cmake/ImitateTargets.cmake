@@ -1,6 +1,9 @@
-# imitate_add_library(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
+# imitate_add_library(<name> SOURCES ... [FUZZ_SOURCES ...] [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
 # Creates the library target imitate_<name>, its alias imitate::<name>, installs it with its
-# headers under include/imitate/<name>/, and applies the project's warning flags.
+# headers under include/imitate/<name>/, and applies the project's warning flags. FUZZ_SOURCES
+# (a subset of SOURCES: the parsers the fuzzers drive) get libFuzzer's coverage instrumentation
+# when IMITATE_BUILD_FUZZERS is on; the rest of the library does not, since its comparison
+# tracing would slow every rollout of the sanitizer tests several times over.
 function(imitate_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
   if(IMITATE_WERROR)
@@ -9,7 +12,7 @@ function(imitate_warnings target)
 endfunction()
 
 function(imitate_add_library name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;FUZZ_SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   set(target imitate_${name})
   add_library(${target} ${ARG_SOURCES})
   add_library(imitate::${name} ALIAS ${target})
@@ -24,8 +27,9 @@ function(imitate_add_library name)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_link_libraries(${target} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   imitate_warnings(${target})
-  if(IMITATE_FUZZ_COVERAGE_FLAGS)
-    target_compile_options(${target} PRIVATE ${IMITATE_FUZZ_COVERAGE_FLAGS})
+  if(IMITATE_FUZZ_COVERAGE_FLAGS AND ARG_FUZZ_SOURCES)
+    set_source_files_properties(${ARG_FUZZ_SOURCES} PROPERTIES
+      COMPILE_OPTIONS "${IMITATE_FUZZ_COVERAGE_FLAGS}")
   endif()
   install(TARGETS ${target} EXPORT imitateTargets
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

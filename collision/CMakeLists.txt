@@ -30,6 +30,9 @@ imitate_add_library(collision
     src/urdf_arm.cpp
     src/urdf_xml.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp
+  FUZZ_SOURCES
+    src/scene_yaml.cpp
+    src/scene_json.cpp
   PUBLIC_DEPS imitate::core
   PRIVATE_DEPS fcl yaml-cpp nlohmann_json::nlohmann_json urdfdom::urdfdom_model tinyxml2::tinyxml2)
 # The generated embedded_robots.cpp includes src/embedded_robots.hpp.

@@ -20,5 +20,9 @@ imitate_add_library(core
     src/problem.cpp
     src/problem_option_table.cpp
     src/method.cpp
+  FUZZ_SOURCES
+    src/demonstrations.cpp
+    src/velocity_model.cpp
+    src/option_schema.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS nlohmann_json::nlohmann_json)

@@ -30,6 +30,11 @@ imitate_add_library(experiments
     src/report/fig_trials.cpp
     src/report/paper_reference.cpp
     src/report/paper_section.cpp
+  FUZZ_SOURCES
+    src/experiment_spec.cpp
+    src/problem_description.cpp
+    src/problem_options.cpp
+    src/problem_setup.cpp
   PUBLIC_DEPS imitate::core imitate::collision imitate::adapt imitate::baselines
   PRIVATE_DEPS nlohmann_json::nlohmann_json yaml-cpp Threads::Threads)
 
