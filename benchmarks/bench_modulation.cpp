@@ -28,7 +28,7 @@ struct Fixture {
     const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
     auto world = std::make_shared<const CollisionWorld>(scene);
     plain = std::make_shared<const Problem>(std::make_shared<const ArmModel>(scene.arm), model,
-                                            ProblemOptions{}, start, goal,
+                                            ProblemOptions::paper(), start, goal,
                                             std::make_shared<const SceneContactModel>(world));
     filter = std::make_shared<const ModulationFilter>(
         scene.arm, scene.geometry, scene.allObstacles(), goal, ModulationOptions{});

@@ -38,7 +38,7 @@ class ScaleFilter : public VelocityFilter {
 };
 
 struct Rig {
-  ModulatedDs ds{DsOptions{}, JointLimits::unbounded(2), 1.0};
+  ModulatedDs ds{DsOptions::paper(), JointLimits::unbounded(2), 1.0};  // a fixed horizon
   Eigen::MatrixXd profile = Eigen::MatrixXd::Constant(2, ds.steps(), 0.3);
   Eigen::VectorXd start = Eigen::Vector2d(0.1, -0.2), goal = Eigen::Vector2d(0.5, 0.4);
 };

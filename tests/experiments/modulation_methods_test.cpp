@@ -22,6 +22,7 @@ std::shared_ptr<const Problem> problemAt(int start, const std::string& scene = "
   ProblemSetup setup;
   setup.scene_path = scene;
   setup.start_index = start;
+  setup.options = ProblemOptions::paper();  // the paper protocol's DS, whose pattern is known
   return resolveProblem(setup).problem;
 }
 
