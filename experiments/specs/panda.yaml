@@ -33,4 +33,8 @@ methods:
   - power
   - cmaes
   - xnes
+  # Reactive avoidance by DS modulation (Khansari-Zadeh and Billard 2012): zero trials, and
+  # CMA-ES learning the means with modulation in every rollout.
+  - modulation
+  - modulation+cmaes
 quick: {starts: {indices: [1, 9, 16, 20]}, runs: 2, budget: {trials: 2000}}

@@ -46,6 +46,10 @@ methods:
   - power
   - cmaes
   - xnes
+  # Reactive avoidance by DS modulation (Khansari-Zadeh and Billard 2012): zero trials, and
+  # CMA-ES learning the means with modulation in every rollout.
+  - modulation
+  - modulation+cmaes
 quick: {starts: {indices: [1, 9, 16, 20]}, runs: 2, budget: {trials: 2000}}
 )";
 

@@ -121,7 +121,7 @@ TEST(ProtocolRecords, TheQuickDefaultProtocolGivesTheFixturesRecords) {
     EXPECT_TRUE(diff.empty()) << key << ": " << diff.dump().substr(0, 2000);
     ++compared;
   }
-  EXPECT_EQ(compared, 104);
+  EXPECT_EQ(compared, 120);  // 15 methods x 4 starts x 2 runs
   fs::remove_all(dir);
 }
 
