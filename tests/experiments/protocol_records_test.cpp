@@ -13,6 +13,11 @@
 // objective); it was then regenerated. Issue 17's DS options (horizon, max_settle_time,
 // settle_tolerance, settle_speed) added keys to the header's spec.problem, and so changed the
 // spec hash: only those two header fields were regenerated; every cell record stayed equal.
+// Other regenerations, each in its own commit: the 40 cells of cmaes, xnes and NLopt for their
+// new defaults (issue 17); every cell once for the contact model's fixed sweep grid and the exact
+// min_clearance, after which the records no longer depend on the clearance cache (the
+// posture-lever certificates that followed left them bit-identical); 16 new cells for modulation
+// and modulation+cmaes (the 104 others equal).
 #include <gtest/gtest.h>
 
 #include <filesystem>
