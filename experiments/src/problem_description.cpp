@@ -18,7 +18,9 @@ using nlohmann::json;
 namespace {
 
 // 2: the options moved into one "options" object, named as in problemSetupOptionTable().
-constexpr const char* kFormat = "imitate-problem/2";
+constexpr const char* kFormat = "imitate-problem/3";
+// Format 2 predates the DS's horizon options: its rollouts all had the fixed horizon.
+constexpr const char* kFormat2 = "imitate-problem/2";
 
 json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
@@ -120,8 +122,18 @@ ProblemSetup setupFromDescriptionText(const std::string& text, const std::string
       throw InputError(path + ": missing field '" + key + "'");
     return d[key];
   };
-  if (need("format") != kFormat)
-    throw InputError(path + ": field 'format' must be '" + std::string(kFormat) + "'");
+  const bool format2 = need("format") == kFormat2;
+  if (need("format") != kFormat && !format2)
+    throw InputError(path + ": field 'format' must be '" + std::string(kFormat) + "' (or '" +
+                     kFormat2 + "')");
+  if (format2 && need("options").is_object() && !d["options"].contains("horizon")) {
+    // A format-2 file means the fixed horizon; the converge options then play no part.
+    const ProblemOptions defaults;
+    d["options"]["horizon"] = "fixed";
+    d["options"]["max_settle_time"] = defaults.ds.max_settle_time;
+    d["options"]["settle_tolerance"] = defaults.ds.settle_tolerance;
+    d["options"]["settle_speed"] = defaults.ds.settle_speed;
+  }
   ProblemSetup s;
   try {
     s.use_arm = need("use_arm").get<bool>();
@@ -142,7 +154,8 @@ ProblemSetup setupFromDescriptionText(const std::string& text, const std::string
   }
   const ResolvedProblem rp = resolveProblem(s);
   const std::string h = problemHash(s, rp);
-  if (d.contains("hash") && d["hash"] != h)
+  // (A format-2 file's hash covered the options it had, so it cannot be checked any more.)
+  if (!format2 && d.contains("hash") && d["hash"] != h)
     throw InputError(path + ": field 'hash' (" + d["hash"].dump() +
                      ") does not match the content (" + h + "): the file was edited");
   return s;

@@ -60,7 +60,9 @@ TEST(PlotStyle, AMethodKeepsItsStyleWhateverElseRan) {
 }
 
 TEST(PlotStyle, OtherMethodsAndRepeatedNamesTakeFreeStyles) {
+  // The default protocol's 15 methods take all 15 markers: two of them make room for the others.
   auto names = defaultMethods();
+  names.resize(names.size() - 2);
   names.push_back("nac");  // a second nac group, other options
   names.push_back("my-method");
   ASSERT_LE(names.size(), 15u);  // within the palette and the markers

@@ -57,13 +57,21 @@ constexpr std::array<Marker, 15> kMarkers = {{{7, "filled circle"},
 // learners the paper compares (nac, nac-no-ds) blue and orange; each family shares no colour.
 const std::map<std::string, std::pair<int, int>>& fixedStyles() {
   static const std::map<std::string, std::pair<int, int>> fixed = {
-      {"ds-only", {10, 12}},      {"nac", {0, 0}},
-      {"nac-no-ds", {1, 1}},      {"nlopt:LN_COBYLA", {2, 2}},
-      {"nlopt:LN_SBPLX", {8, 3}}, {"nlopt:GN_CRS2_LM", {14, 13}},
-      {"ipopt", {4, 4}},          {"ompl:RRTConnect:projected", {5, 6}},
-      {"ompl+nac", {9, 7}},       {"pibb", {3, 8}},
-      {"power", {6, 9}},          {"cmaes", {13, 5}},
+      {"ds-only", {10, 12}},
+      {"nac", {0, 0}},
+      {"nac-no-ds", {1, 1}},
+      {"nlopt:LN_COBYLA", {2, 2}},
+      {"nlopt:LN_SBPLX", {8, 3}},
+      {"nlopt:GN_CRS2_LM", {14, 13}},
+      {"ipopt", {4, 4}},
+      {"ompl:RRTConnect:projected", {5, 6}},
+      {"ompl+nac", {9, 7}},
+      {"pibb", {3, 8}},
+      {"power", {6, 9}},
+      {"cmaes", {13, 5}},
       {"xnes", {11, 10}},
+      {"modulation", {7, 11}},
+      {"modulation+cmaes", {12, 14}},
   };
   return fixed;
 }
