@@ -7,6 +7,9 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <string>
+
+#include <unistd.h>  // getpid: a scratch directory per process
 
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/problem.hpp"
@@ -59,7 +62,8 @@ TEST(PandaProtocol, TheQuickSpecRunsEveryDefaultMethod) {
   const ExperimentSpec paper = defaultExperimentSpec();
   ASSERT_EQ(spec.methods.size(), paper.methods.size());  // every method of the default protocol
   spec.makeQuick();
-  const fs::path dir = fs::temp_directory_path() / "imitate_panda_protocol_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("imitate_panda_protocol_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   RunnerOptions o;
   o.out_dir = dir.string();

@@ -25,6 +25,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string>
+
+#include <unistd.h>  // getpid: a scratch directory per process
 
 #include "imitate/core/stable_hash.hpp"
 #include "imitate/experiments/experiment_spec.hpp"
@@ -96,7 +99,8 @@ TEST(ProtocolRecords, TheQuickDefaultProtocolGivesTheFixturesRecords) {
 
   ExperimentSpec spec = defaultExperimentSpec();
   spec.makeQuick();
-  const fs::path dir = fs::temp_directory_path() / "imitate_protocol_records_test";
+  const fs::path dir =
+      fs::temp_directory_path() / ("imitate_protocol_records_test_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   RunnerOptions o;
   o.out_dir = dir.string();
