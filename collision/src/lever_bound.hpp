@@ -19,44 +19,6 @@ inline double linkDisplacement(const Eigen::MatrixXd& lever, int i,
   return sum;
 }
 
-/// linkDisplacement for every row at once, into `out` (dim lever.rows()). Two rows at a time,
-/// each summed over the joints in linkDisplacement's order, so the results are bit-identical to
-/// it; the pair of accumulators stays in registers (the contact model's per-step certificate).
-/// Allocation-free.
-/// With `first_rows` >= 0, only rows 0..first_rows-1 are computed (and written).
-inline void linkDisplacements(const Eigen::MatrixXd& lever,
-                              const Eigen::Ref<const Eigen::VectorXd>& x,
-                              const Eigen::Ref<const Eigen::VectorXd>& y,
-                              Eigen::Ref<Eigen::VectorXd> out, Eigen::Index first_rows = -1) {
-  constexpr int kMaxJoints = 32;
-  const Eigen::Index stride = lever.rows(), cols = lever.cols();
-  const Eigen::Index rows = first_rows >= 0 ? std::min(first_rows, stride) : stride;
-  if (cols > kMaxJoints) {
-    for (Eigen::Index i = 0; i < rows; ++i)
-      out[i] = linkDisplacement(lever, static_cast<int>(i), x, y);
-    return;
-  }
-  double d[kMaxJoints];
-  for (Eigen::Index j = 0; j < cols; ++j) d[j] = std::abs(x[j] - y[j]);
-  const double* data = lever.data();
-  Eigen::Index i = 0;
-  for (; i + 1 < rows; i += 2) {
-    double a0 = 0.0, a1 = 0.0;
-    for (Eigen::Index j = 0; j < cols; ++j) {
-      const double* c = data + j * stride + i;
-      a0 += c[0] * d[j];
-      a1 += c[1] * d[j];
-    }
-    out[i] = a0;
-    out[i + 1] = a1;
-  }
-  if (i < rows) {
-    double a0 = 0.0;
-    for (Eigen::Index j = 0; j < cols; ++j) a0 += data[j * stride + i] * d[j];
-    out[i] = a0;
-  }
-}
-
 /// out[i] = sum_j M(i, j) w[j] for rows i < first_rows (all rows when first_rows < 0), two rows
 /// at a time with the accumulators in registers; the joint order of linkDisplacement, so
 /// bit-identical to a plain loop. Allocation-free.
@@ -81,6 +43,27 @@ inline void leverSums(const Eigen::MatrixXd& m, const double* w, Eigen::Ref<Eige
     for (Eigen::Index j = 0; j < cols; ++j) a0 += data[j * stride + i] * w[j];
     out[i] = a0;
   }
+}
+
+/// linkDisplacement for every row at once, into `out` (dim lever.rows()): leverSums of the joint
+/// moves |x - y|, so the results are bit-identical to linkDisplacement (the contact model's
+/// per-step certificate). Allocation-free.
+/// With `first_rows` >= 0, only rows 0..first_rows-1 are computed (and written).
+inline void linkDisplacements(const Eigen::MatrixXd& lever,
+                              const Eigen::Ref<const Eigen::VectorXd>& x,
+                              const Eigen::Ref<const Eigen::VectorXd>& y,
+                              Eigen::Ref<Eigen::VectorXd> out, Eigen::Index first_rows = -1) {
+  constexpr int kMaxJoints = 32;
+  const Eigen::Index stride = lever.rows(), cols = lever.cols();
+  const Eigen::Index rows = first_rows >= 0 ? std::min(first_rows, stride) : stride;
+  if (cols > kMaxJoints) {
+    for (Eigen::Index i = 0; i < rows; ++i)
+      out[i] = linkDisplacement(lever, static_cast<int>(i), x, y);
+    return;
+  }
+  double d[kMaxJoints];
+  for (Eigen::Index j = 0; j < cols; ++j) d[j] = std::abs(x[j] - y[j]);
+  leverSums(lever, d, out, first_rows);
 }
 
 /// The second-order weights of the posture lever bound (CollisionWorld::postureLevers):
