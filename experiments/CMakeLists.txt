@@ -13,6 +13,7 @@ imitate_add_library(experiments
     src/modulation_methods.cpp
     src/problem_description.cpp
     src/experiment_spec.cpp
+    src/suite.cpp
     src/record.cpp
     src/results_reader.cpp
     src/runner.cpp
@@ -30,6 +31,7 @@ imitate_add_library(experiments
     src/report/fig_trials.cpp
     src/report/paper_reference.cpp
     src/report/paper_section.cpp
+    src/report/suite_report.cpp
   FUZZ_SOURCES
     src/experiment_spec.cpp
     src/problem_description.cpp

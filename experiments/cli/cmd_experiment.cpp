@@ -2,6 +2,7 @@
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <thread>
 
 #include "cli_common.hpp"
 #include "imitate/core/error.hpp"
@@ -93,6 +94,44 @@ void registerExperimentCommands(CLI::App& app) {
         std::cerr << "report: " << rep.report_path
                   << (rep.figures ? "" : " (figures skipped: no gnuplot)") << "\n";
       }
+    });
+  }
+  {
+    struct SuiteArgs {
+      std::string config, out;
+      bool quick = false;
+      int jobs = 0;
+    };
+    auto a = std::make_shared<SuiteArgs>();
+    auto* suite = app.add_subcommand(
+        "suite", "Benchmark suites: scene families with randomised, certified instances");
+    suite->require_subcommand(1);
+    auto* sub = suite->add_subcommand(
+        "generate",
+        "Generate and certify a suite's instances (start and goal free, the DS alone fails, a "
+        "collision-free joint path exists) and write each as a self-contained scene file under "
+        "DIR/<family>/<arm>/, with DIR/index.jsonl and DIR/stats.json");
+    sub->add_option("--config", a->config,
+                    "Suite spec YAML (e.g. experiments/suites/standard.yaml)")
+        ->required();
+    sub->add_option("--out", a->out, "Output directory")->required();
+    sub->add_flag("--quick", a->quick, "The spec's quick variant (fewer families and instances)");
+    sub->add_option("--jobs,-j", a->jobs, "Worker threads (default: the number of cores)")
+        ->transform(inRange<int>(OptionRange::closed(0, 1024)));
+    addCommand(app, sub, [a]() {
+      ExperimentSpec spec = loadExperimentSpec(a->config);
+      if (!spec.suite) throw InputError(a->config + ": not a suite spec (no 'suite' section)");
+      if (a->quick) spec.makeQuick();
+      const std::filesystem::path index = std::filesystem::path(a->out) / "index.jsonl";
+      if (std::filesystem::exists(index))
+        throw InputError(index.string() + " already exists; use another --out");
+      const int jobs = a->jobs > 0
+                           ? a->jobs
+                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      const GeneratedSuite g = generateSuite(spec, jobs, &std::cerr);
+      writeSuite(g, a->out);
+      std::cout << g.instances.size() << " instances written to " << a->out << " in "
+                << g.wall_time_s << " s\n";
     });
   }
   {

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,11 +12,15 @@
 #include <sstream>
 
 #include "imitate/core/error.hpp"
+#include "imitate/core/stable_hash.hpp"
 #include "problem_options_json.hpp"
+#include "yaml_fields.hpp"
 
 namespace imitate {
 
 namespace {
+
+using namespace yaml_fields;  // NOLINT: the shared field readers
 
 const char* kDefaultYaml =
     R"(# The paper's protocol (IROS 2007, section III-A2): the box task with one obstacle, 23 starts
@@ -52,77 +57,6 @@ methods:
   - modulation+cmaes
 quick: {starts: {indices: [1, 9, 16, 20]}, runs: 2, budget: {trials: 2000}}
 )";
-
-struct Ctx {
-  std::string source;
-  std::string where(const YAML::Node& n, const std::string& field) const {
-    const auto m = n.Mark();
-    std::string s = source;
-    if (m.line >= 0) s += ":" + std::to_string(m.line + 1);
-    return s + ": field '" + field + "'";
-  }
-};
-
-// A mapping's key as text: a list, a mapping or a null as a key is an error, not a
-// yaml-cpp conversion exception.
-std::string keyText(const Ctx& c, const YAML::Node& key, const std::string& parent) {
-  if (!key.IsScalar())
-    throw InputError(c.where(key, parent.empty() ? "(top level)" : parent) +
-                     " has a key that is not a name (" +
-                     (key.IsSequence() ? "a list"
-                      : key.IsMap()    ? "a mapping"
-                                       : "empty") +
-                     ")");
-  return key.Scalar();
-}
-
-void checkKeys(const Ctx& c, const YAML::Node& map, const std::string& field,
-               const std::set<std::string>& allowed) {
-  if (!map.IsMap()) throw InputError(c.where(map, field) + " must be a mapping");
-  for (const auto& kv : map) {
-    const std::string key = keyText(c, kv.first, field);
-    if (!allowed.count(key)) {
-      std::string valid;
-      for (const auto& a : allowed) valid += (valid.empty() ? "" : ", ") + a;
-      throw InputError(c.where(kv.first, field.empty() ? key : field + "." + key) +
-                       " is unknown; valid: " + valid);
-    }
-  }
-}
-
-template <typename T>
-T scalar(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  if (!n.IsScalar()) throw InputError(c.where(n, field) + " must be a scalar");
-  try {
-    return n.as<T>();
-  } catch (const YAML::Exception&) {
-    throw InputError(c.where(n, field) + " has the wrong type: '" + n.Scalar() + "'");
-  }
-}
-
-double number(const Ctx& c, const YAML::Node& n, const std::string& field) {
-  const double v = scalar<double>(c, n, field);
-  if (!std::isfinite(v)) throw InputError(c.where(n, field) + " is not finite");
-  return v;
-}
-
-long integer(const Ctx& c, const YAML::Node& n, const std::string& field, long lo, long hi) {
-  const double v = number(c, n, field);
-  if (v != std::floor(v) || v < lo || v > hi)
-    throw InputError(c.where(n, field) + " must be an integer in [" + std::to_string(lo) + ", " +
-                     std::to_string(hi) + "]");
-  return static_cast<long>(v);
-}
-
-Eigen::VectorXd vector(const Ctx& c, const YAML::Node& n, const std::string& field, int size) {
-  if (!n.IsSequence() || (size > 0 && static_cast<int>(n.size()) != size))
-    throw InputError(c.where(n, field) + " must be a list of " +
-                     (size > 0 ? std::to_string(size) + " " : "") + "numbers");
-  Eigen::VectorXd v(n.size());
-  for (size_t i = 0; i < n.size(); ++i)
-    v[i] = number(c, n[i], field + "[" + std::to_string(i) + "]");
-  return v;
-}
 
 StartSelection parseStarts(const Ctx& c, const YAML::Node& n, const std::string& field) {
   StartSelection sel;
@@ -190,6 +124,140 @@ std::string resolvePath(const std::string& base_dir, const std::string& p) {
   return path.is_absolute() ? p : (std::filesystem::path(base_dir) / path).string();
 }
 
+std::vector<MethodSpec> parseMethods(const Ctx& c, const YAML::Node& ms, const std::string& field) {
+  std::vector<MethodSpec> out;
+  if (!ms.IsSequence() || ms.size() == 0)
+    throw InputError(c.where(ms, field) + " must be a non-empty list");
+  for (size_t i = 0; i < ms.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "]";
+    MethodSpec m;
+    if (ms[i].IsScalar()) {
+      m.name = ms[i].Scalar();
+    } else {
+      checkKeys(c, ms[i], f, {"name", "options"});
+      if (!ms[i]["name"]) throw InputError(c.where(ms[i], f) + ": missing field 'name'");
+      m.name = scalar<std::string>(c, ms[i]["name"], f + ".name");
+      if (ms[i]["options"]) {
+        const YAML::Node& o = ms[i]["options"];
+        if (!o.IsMap()) throw InputError(c.where(o, f + ".options") + " must be a mapping");
+        for (const auto& kv : o) {
+          const std::string key = keyText(c, kv.first, f + ".options");
+          m.options[key] = scalar<std::string>(c, kv.second, f + ".options." + key);
+        }
+      }
+    }
+    try {
+      (void)makeMethod(m);  // validates the name and the options now, not mid-run
+    } catch (const InputError& e) {
+      throw InputError(c.where(ms[i], f) + ": " + e.what());
+    }
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::vector<std::string> names(const Ctx& c, const YAML::Node& n, const std::string& field) {
+  if (!n.IsSequence() || n.size() == 0)
+    throw InputError(c.where(n, field) + " must be a non-empty list of names");
+  std::vector<std::string> out;
+  for (size_t i = 0; i < n.size(); ++i)
+    out.push_back(scalar<std::string>(c, n[i], field + "[" + std::to_string(i) + "]"));
+  return out;
+}
+
+SuiteSpec parseSuite(const Ctx& c, const YAML::Node& n, const std::string& base_dir) {
+  SuiteSpec su;
+  checkKeys(
+      c, n, "suite",
+      {"families", "arms", "instances", "max_draws", "certify", "method_options", "instances_dir"});
+  if (!n["families"]) throw InputError(c.where(n, "suite") + ": missing field 'families'");
+  for (const auto& f : names(c, n["families"], "suite.families")) {
+    const bool is_path =
+        f.find('/') != std::string::npos || (f.size() > 5 && f.substr(f.size() - 5) == ".yaml");
+    std::filesystem::path p =
+        is_path ? std::filesystem::path(f) : std::filesystem::path("families") / (f + ".yaml");
+    if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+    try {
+      su.families.push_back(loadSuiteFamily(p.string()));
+    } catch (const InputError& e) {
+      throw InputError(c.where(n["families"], "suite.families") + ": " + e.what());
+    }
+    for (size_t k = 0; k + 1 < su.families.size(); ++k)
+      if (su.families[k].name == su.families.back().name)
+        throw InputError(c.where(n["families"], "suite.families") + ": family '" +
+                         su.families.back().name + "' is listed twice");
+  }
+  if (n["arms"]) su.arms = names(c, n["arms"], "suite.arms");
+  for (const auto& a : su.arms) {
+    try {
+      (void)armModelScene(a);
+    } catch (const InputError& e) {
+      throw InputError(c.where(n["arms"], "suite.arms") + ": " + e.what());
+    }
+    for (const auto& fam : su.families)
+      if (std::find(fam.arms.begin(), fam.arms.end(), a) == fam.arms.end())
+        throw InputError(c.where(n["arms"], "suite.arms") + ": family '" + fam.name + "' (" +
+                         fam.source + ") has no template for arm '" + a + "'");
+  }
+  if (n["instances"])
+    su.instances = static_cast<int>(integer(c, n["instances"], "suite.instances", 1, 100000));
+  if (n["max_draws"])
+    su.max_draws = static_cast<int>(integer(c, n["max_draws"], "suite.max_draws", 0, 10000000));
+  if (n["certify"]) {
+    const YAML::Node& ce = n["certify"];
+    checkKeys(c, ce, "suite.certify", {"planning_time", "validity_checks", "attempts", "recheck"});
+    if (ce["planning_time"]) {
+      su.certify.planning_time_s = number(c, ce["planning_time"], "suite.certify.planning_time");
+      if (!(su.certify.planning_time_s > 0))
+        throw InputError(c.where(ce["planning_time"], "suite.certify.planning_time") +
+                         " must be > 0");
+    }
+    if (ce["validity_checks"])
+      su.certify.validity_checks =
+          integer(c, ce["validity_checks"], "suite.certify.validity_checks", 1, 1000000000);
+    if (ce["attempts"])
+      su.certify.attempts =
+          static_cast<int>(integer(c, ce["attempts"], "suite.certify.attempts", 1, 1000));
+    if (ce["recheck"]) {
+      su.certify.recheck_resolution = number(c, ce["recheck"], "suite.certify.recheck");
+      if (!(su.certify.recheck_resolution > 0))
+        throw InputError(c.where(ce["recheck"], "suite.certify.recheck") + " must be > 0");
+    }
+  }
+  if (n["method_options"]) {
+    const YAML::Node& mo = n["method_options"];
+    if (!mo.IsMap()) throw InputError(c.where(mo, "suite.method_options") + " must be a mapping");
+    for (const auto& arm : mo) {
+      const std::string a = keyText(c, arm.first, "suite.method_options");
+      const std::string fa = "suite.method_options." + a;
+      if (!arm.second.IsMap()) throw InputError(c.where(arm.second, fa) + " must be a mapping");
+      for (const auto& m : arm.second) {
+        const std::string name = keyText(c, m.first, fa);
+        const std::string fm = fa + "." + name;
+        if (!m.second.IsMap()) throw InputError(c.where(m.second, fm) + " must be a mapping");
+        auto& opts = su.method_options[a][name];
+        for (const auto& kv : m.second) {
+          const std::string key = keyText(c, kv.first, fm);
+          opts[key] = scalar<std::string>(c, kv.second, fm + "." + key);
+        }
+        MethodSpec probe{name, opts};
+        try {
+          (void)makeMethod(probe);
+        } catch (const InputError& e) {
+          throw InputError(c.where(m.second, fm) + ": " + e.what());
+        }
+      }
+    }
+  }
+  if (n["instances_dir"]) {
+    const std::filesystem::path d(
+        scalar<std::string>(c, n["instances_dir"], "suite.instances_dir"));
+    su.instances_dir =
+        d.is_absolute() ? d.string() : (std::filesystem::path(base_dir) / d).string();
+  }
+  return su;
+}
+
 }  // namespace
 
 const char* defaultExperimentYaml() { return kDefaultYaml; }
@@ -209,7 +277,12 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   checkKeys(c, root, "",
             {"name", "scene", "demos", "model", "problem", "starts", "runs", "budget", "seed",
-             "methods", "quick"});
+             "methods", "quick", "suite"});
+  if (root["suite"])
+    for (const char* k : {"scene", "starts"})
+      if (root[k])
+        throw InputError(c.where(root[k], k) +
+                         " is not for a suite: its instances bring their own scenes and starts");
   if (root["name"]) s.name = scalar<std::string>(c, root["name"], "name");
   if (root["scene"])
     s.setup.scene_path = resolvePath(base_dir, scalar<std::string>(c, root["scene"], "scene"));
@@ -271,39 +344,34 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
   if (root["budget"]) parseBudget(c, root["budget"], "budget", s.budget);
   if (root["seed"])
     s.seed = static_cast<std::uint64_t>(integer(c, root["seed"], "seed", 0, (1L << 62)));
-  if (root["methods"]) {
-    const YAML::Node& ms = root["methods"];
-    if (!ms.IsSequence() || ms.size() == 0)
-      throw InputError(c.where(ms, "methods") + " must be a non-empty list");
-    for (size_t i = 0; i < ms.size(); ++i) {
-      const std::string f = "methods[" + std::to_string(i) + "]";
-      MethodSpec m;
-      if (ms[i].IsScalar()) {
-        m.name = ms[i].Scalar();
-      } else {
-        checkKeys(c, ms[i], f, {"name", "options"});
-        if (!ms[i]["name"]) throw InputError(c.where(ms[i], f) + ": missing field 'name'");
-        m.name = scalar<std::string>(c, ms[i]["name"], f + ".name");
-        if (ms[i]["options"]) {
-          const YAML::Node& o = ms[i]["options"];
-          if (!o.IsMap()) throw InputError(c.where(o, f + ".options") + " must be a mapping");
-          for (const auto& kv : o) {
-            const std::string key = keyText(c, kv.first, f + ".options");
-            m.options[key] = scalar<std::string>(c, kv.second, f + ".options." + key);
-          }
-        }
-      }
-      try {
-        (void)makeMethod(m);  // validates the name and the options now, not mid-run
-      } catch (const InputError& e) {
-        throw InputError(c.where(ms[i], f) + ": " + e.what());
-      }
-      s.methods.push_back(m);
-    }
-  }
+  if (root["methods"]) s.methods = parseMethods(c, root["methods"], "methods");
+  if (root["suite"]) s.suite = parseSuite(c, root["suite"], base_dir);
   if (root["quick"]) {
     const YAML::Node& q = root["quick"];
-    checkKeys(c, q, "quick", {"starts", "runs", "budget"});
+    checkKeys(c, q, "quick", {"starts", "runs", "budget", "suite", "methods"});
+    if (q["suite"]) {
+      if (!root["suite"])
+        throw InputError(c.where(q["suite"], "quick.suite") + " needs a 'suite' section");
+      const YAML::Node& qs = q["suite"];
+      checkKeys(c, qs, "quick.suite", {"families", "arms", "instances"});
+      if (qs["families"]) s.quick_families = names(c, qs["families"], "quick.suite.families");
+      if (qs["arms"]) s.quick_arms = names(c, qs["arms"], "quick.suite.arms");
+      if (qs["instances"])
+        s.quick_instances =
+            static_cast<int>(integer(c, qs["instances"], "quick.suite.instances", 1, 100000));
+      for (const auto& f : s.quick_families) {
+        bool found = false;
+        for (const auto& fam : s.suite->families) found = found || fam.name == f;
+        if (!found)
+          throw InputError(c.where(qs["families"], "quick.suite.families") + ": '" + f +
+                           "' is not one of the suite's families");
+      }
+      for (const auto& a : s.quick_arms)
+        if (std::find(s.suite->arms.begin(), s.suite->arms.end(), a) == s.suite->arms.end())
+          throw InputError(c.where(qs["arms"], "quick.suite.arms") + ": '" + a +
+                           "' is not one of the suite's arms");
+    }
+    if (q["methods"]) s.quick_methods = parseMethods(c, q["methods"], "quick.methods");
     if (q["starts"]) s.quick_starts = parseStarts(c, q["starts"], "quick.starts");
     if (q["runs"]) s.quick_runs = static_cast<int>(integer(c, q["runs"], "quick.runs", 1, 100000));
     if (q["budget"]) {
@@ -332,6 +400,19 @@ void ExperimentSpec::makeQuick() {
   if (quick_starts) starts = *quick_starts;
   runs = quick_runs;
   if (quick_budget) budget = *quick_budget;
+  if (!quick_methods.empty()) methods = quick_methods;
+  if (suite) {
+    if (!quick_families.empty()) {
+      std::vector<SuiteFamily> keep;
+      for (const auto& f : suite->families)
+        if (std::find(quick_families.begin(), quick_families.end(), f.name) != quick_families.end())
+          keep.push_back(f);
+      suite->families = keep;
+    }
+    if (!quick_arms.empty()) suite->arms = quick_arms;
+    if (quick_instances > 0) suite->instances = quick_instances;
+    generated.reset();
+  }
   name += "-quick";
 }
 
@@ -358,6 +439,25 @@ std::string ExperimentSpec::toJson() const {
   nlohmann::json ms = nlohmann::json::array();
   for (const auto& m : methods) ms.push_back({{"name", m.name}, {"options", m.options}});
   j["methods"] = ms;
+  if (suite) {
+    nlohmann::json fams = nlohmann::json::array();
+    for (const auto& f : suite->families)
+      fams.push_back({{"name", f.name}, {"file", f.source}, {"hash", fnv1a64Hex(f.text)}});
+    j["suite"] = {{"families", fams},
+                  {"arms", suite->arms},
+                  {"instances", suite->instances},
+                  {"max_draws", suite->maxDraws()},
+                  {"certify",
+                   {{"planning_time", suite->certify.planning_time_s},
+                    {"validity_checks", suite->certify.validity_checks},
+                    {"attempts", suite->certify.attempts},
+                    {"recheck", suite->certify.recheck_resolution}}},
+                  {"method_options", suite->method_options},
+                  {"instances_dir", suite->instances_dir}};
+    j.erase("scene");
+    j.erase("starts");
+    j.erase("custom_starts");
+  }
   return j.dump();
 }
 

@@ -1,5 +1,6 @@
 #include "imitate/experiments/record.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -30,6 +31,11 @@ std::string cellRecord(const CellInfo& info, const Summary& s, const Problem& pr
   j["first_success_trial"] = s.first_success_trial;
   j["first_success_rollout"] = s.first_success_rollout;
   j["wall_time_s"] = s.wall_time_s;
+  if (info.suite) {
+    j["family"] = info.family;
+    j["arm"] = info.arm;
+    j["instance"] = info.instance;
+  }
   if (s.final_rollout) {
     const Rollout& r = *s.final_rollout;
     j["final_distance"] = r.final_distance;
@@ -39,6 +45,22 @@ std::string cellRecord(const CellInfo& info, const Summary& s, const Problem& pr
     j["collided"] = r.collided;
     j["reward"] = r.reward.total;
     j["reward_parts"] = r.reward.labelled();
+    if (info.suite) {
+      // Imitation fidelity: the RMS over the used steps and joints of the executed joint
+      // velocity minus the demonstrated (GMR) velocity at the same time [rad/s].
+      const Eigen::MatrixXd& m1 = problem.firstProfile();
+      const int used = std::min<int>(r.steps, static_cast<int>(m1.cols()));
+      double sq = 0;
+      for (int k = 0; k < used; ++k) sq += (r.traj.dq.col(k + 1) - m1.col(k)).squaredNorm();
+      j["fidelity_rms"] = used > 0 ? std::sqrt(sq / (used * static_cast<double>(m1.rows()))) : 0.0;
+      double len = 0;
+      if (problem.arm()) {
+        const Eigen::Matrix3Xd hand = problem.handPath(r.usedTrajectory());
+        for (Eigen::Index k = 1; k < hand.cols(); ++k)
+          len += (hand.col(k) - hand.col(k - 1)).norm();
+      }
+      j["hand_path_length"] = len;
+    }
     if (info.keep_path && problem.arm()) {
       const Eigen::Matrix3Xd hand = problem.handPath(r.usedTrajectory());
       const int n = static_cast<int>(hand.cols());

@@ -24,6 +24,7 @@
 #include "report/paper_section.hpp"
 #include "report/results.hpp"
 #include "report/stats.hpp"
+#include "report/suite_report.hpp"
 #include "report/tables.hpp"
 
 namespace imitate {
@@ -34,6 +35,7 @@ namespace fs = std::filesystem;
 ReportOutcome writeReport(const std::string& dir) {
   const PaperReference& paper = builtinPaperReference();
   const Results r = loadResults(dir);
+  if (isSuiteResults(r)) return writeSuiteReport(dir, r);
   ReportOutcome out;
   const fs::path root(dir);
   out.report_path = (root / "report.md").string();

@@ -18,11 +18,13 @@
 #include <thread>
 
 #include "imitate/collision/scene.hpp"
+#include "imitate/core/default_model.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/gmr.hpp"
 #include "imitate/core/stable_hash.hpp"
 #include "imitate/core/synthetic_demonstrator.hpp"
 #include "imitate/core/trajectory_io.hpp"
+#include "imitate/core/velocity_model.hpp"
 #include "imitate/experiments/record.hpp"
 #include "imitate/experiments/results_reader.hpp"
 #include "runner_internal.hpp"
@@ -36,19 +38,33 @@ namespace imitate {
 using nlohmann::json;
 namespace fs = std::filesystem;
 
+namespace {
+const SuiteInstance* suiteInstance(const ExperimentSpec& spec, const Cell& c) {
+  if (!spec.suite) return nullptr;
+  if (!spec.generated) throw InputError(spec.source + ": the suite's instances are not prepared");
+  return &spec.generated->instances.at(static_cast<size_t>(c.start - 1));
+}
+}  // namespace
+
 std::string cellKey(const ExperimentSpec& spec, const Cell& c) {
+  if (const SuiteInstance* inst = suiteInstance(spec, c)) {
+    const MethodSpec m = suiteMethod(spec, c.method, inst->arm);
+    return m.name + "|" + json(m.options).dump() + "|" + inst->id + "|" + std::to_string(c.run);
+  }
   const MethodSpec& m = spec.methods.at(c.method);
   return m.name + "|" + json(m.options).dump() + "|" + std::to_string(c.start) + "|" +
          std::to_string(c.run);
 }
 
 std::uint64_t cellSeed(const ExperimentSpec& spec, const Cell& c) {
+  if (const SuiteInstance* inst = suiteInstance(spec, c))
+    return deriveSeed(spec.seed, "instance=" + inst->id + "/run=" + std::to_string(c.run));
   return deriveSeed(spec.seed,
                     "start=" + std::to_string(c.start) + "/run=" + std::to_string(c.run));
 }
 
 std::vector<Cell> experimentCells(const ExperimentSpec& spec, int start_count) {
-  std::vector<int> starts = spec.starts.indices;
+  std::vector<int> starts = spec.suite ? std::vector<int>() : spec.starts.indices;
   if (starts.empty())
     for (int i = 1; i <= start_count; ++i) starts.push_back(i);
   for (int s : starts)
@@ -88,18 +104,54 @@ std::string isoNow() {
 }
 
 ExperimentContext::ExperimentContext(const ExperimentSpec& s) : spec(s) {
-  factory = std::make_unique<ProblemFactory>(spec.setup, spec.starts.override_starts);
-  cells = experimentCells(spec, factory->startCount());
-  // Build every Method and Problem up front (cheap), so workers only read. Each Problem is
-  // built as its method requires (Method::requirements()).
-  for (const MethodSpec& ms : spec.methods) methods.push_back(makeMethod(ms));
+  if (spec.suite) {
+    if (!spec.generated) throw InputError(spec.source + ": the suite's instances are not prepared");
+    // One model per arm (learned once), one factory per instance; the arm picks the variant.
+    std::map<std::string, std::string> models;
+    std::map<std::string, int> variants;
+    for (const SuiteInstance& inst : spec.generated->instances) {
+      if (!models.count(inst.arm)) {
+        const Scene base = Scene::builtin(armModelScene(inst.arm));
+        models[inst.arm] =
+            velocityModelToJson(learnDefaultModel(base.arm, base.task, spec.setup.default_model));
+        variants[inst.arm] = static_cast<int>(variants.size());
+        std::vector<std::unique_ptr<Method>> ms;
+        for (int m = 0; m < static_cast<int>(spec.methods.size()); ++m)
+          ms.push_back(makeMethod(suiteMethod(spec, m, inst.arm)));
+        methods.push_back(std::move(ms));
+      }
+      ProblemSetup setup = spec.setup;
+      setup.scene_path.clear();
+      setup.scene_yaml = inst.scene_yaml;
+      setup.model_path.clear();
+      setup.demos_csv.clear();
+      setup.model_json = models[inst.arm];
+      try {
+        factories.push_back(std::make_unique<ProblemFactory>(setup));
+      } catch (const InputError& e) {
+        throw InputError("suite instance " + inst.id + ": " + e.what());
+      }
+      tasks.push_back({static_cast<int>(factories.size()) - 1, 1, variants[inst.arm]});
+    }
+  } else {
+    factories.push_back(std::make_unique<ProblemFactory>(spec.setup, spec.starts.override_starts));
+    for (int i = 1; i <= factories[0]->startCount(); ++i) tasks.push_back({0, i, 0});
+    std::vector<std::unique_ptr<Method>> ms;
+    for (const MethodSpec& m : spec.methods) ms.push_back(makeMethod(m));
+    methods.push_back(std::move(ms));
+  }
+  cells = experimentCells(spec, static_cast<int>(tasks.size()));
+  // Build every Problem up front (cheap), so workers only read. Each Problem is built as its
+  // method requires (Method::requirements()).
   for (const Cell& c : cells) {
     const std::string key = std::to_string(c.method) + "|" + std::to_string(c.start);
     if (problems.count(key)) continue;
-    const ProblemRequirements req = methods[c.method]->requirements();
+    const Task& t = tasks[static_cast<size_t>(c.start - 1)];
+    const ProblemRequirements req =
+        methods[static_cast<size_t>(t.variant)][c.method]->requirements();
     ProblemOptions o = spec.setup.options;
     req.apply(o);
-    auto problem = factory->make(c.start, o);
+    auto problem = factories[static_cast<size_t>(t.factory)]->make(t.start, o);
     req.check(*problem, spec.methods[c.method].name);
     problems[key] = std::move(problem);
   }
@@ -130,17 +182,30 @@ std::string ExperimentContext::headerLine(int workers, int ranks) const {
 
 // Runs one cell; returns its record line, or "" when it was cancelled.
 std::string ExperimentContext::runCell(const Cell& c, const std::atomic<bool>* stop) const {
-  const MethodSpec& ms = spec.methods[c.method];
   const auto& problem = problems.at(std::to_string(c.method) + "|" + std::to_string(c.start));
-  const Method* method = methods[c.method].get();
+  const Task& t = tasks[static_cast<size_t>(c.start - 1)];
+  const Method* method = methods[static_cast<size_t>(t.variant)][c.method].get();
   Budget budget = spec.budget;
   budget.cancel = stop;
   const std::uint64_t seed = cellSeed(spec, c);
   Rng rng(seed);
   const Summary s = method->solve(*problem, budget, rng);
   if (s.status == Status::kCancelled) return "";
-  CellInfo info{cellKey(spec, c),        ms.name, method->options(), c.start, c.run, seed,
-                /*keep_path=*/c.run == 1};
+  CellInfo info;
+  info.key = cellKey(spec, c);
+  info.method = spec.methods[c.method].name;
+  info.options = method->options();
+  info.start = c.start;
+  info.run = c.run;
+  info.seed = seed;
+  info.keep_path = c.run == 1;
+  if (spec.suite) {
+    const SuiteInstance& inst = spec.generated->instances.at(static_cast<size_t>(c.start - 1));
+    info.suite = true;
+    info.family = inst.family;
+    info.arm = inst.arm;
+    info.instance = inst.id;
+  }
   return cellRecord(info, s, *problem);
 }
 
@@ -148,13 +213,15 @@ std::string ExperimentContext::runCell(const Cell& c, const std::atomic<bool>* s
 // scene, the demonstrations the default model was learned from, and the model's GMR profile.
 void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
   const fs::path d(dir);
+  if (ctx.spec.suite) return;  // each instance is its own scene file (DIR/instances)
+  const ProblemFactory& factory = *ctx.factories.front();
   if (!fs::exists(d / "scene.json")) {
-    std::ofstream(d / "scene.json") << sceneToJson(ctx.factory->scene()) << '\n';
+    std::ofstream(d / "scene.json") << sceneToJson(factory.scene()) << '\n';
   }
   if (!fs::exists(d / "model.json"))
-    saveVelocityModel(ctx.factory->model(), (d / "model.json").string());
+    saveVelocityModel(factory.model(), (d / "model.json").string());
   if (!fs::exists(d / "profile.csv")) {
-    const VelocityModel& m = ctx.factory->model();
+    const VelocityModel& m = factory.model();
     const Eigen::VectorXd t = Eigen::VectorXd::LinSpaced(151, 0.0, m.duration);
     writeProfileCsv(Gmr(m.gmm).table(t), (d / "profile.csv").string());
   }
@@ -162,7 +229,7 @@ void writeInputs(const ExperimentContext& ctx, const std::string& dir) {
     fs::copy_file(ctx.spec.setup.demos_csv, d / "demos.csv");
   } else if (!fs::exists(d / "demos.csv") && ctx.spec.setup.model_path.empty() &&
              ctx.spec.setup.model_json.empty()) {
-    const Scene& sc = ctx.factory->scene();
+    const Scene& sc = factory.scene();
     const auto& dm = ctx.spec.setup.default_model;
     writeDemoCsv(synthesizeDemonstrations(sc.arm, sc.task, dm.demos, dm.demo_seed),
                  (d / "demos.csv").string());
@@ -205,11 +272,24 @@ std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, 
   return path;
 }
 
-RunOutcome runExperiment(const ExperimentSpec& spec, const RunnerOptions& o) {
+void checkOutputFree(const RunnerOptions& o) {
+  if (o.out_dir.empty()) throw InputError("--out DIR is required");
+  const fs::path path = fs::path(o.out_dir) / "results.jsonl";
+  if (!o.resume && fs::exists(path) && fs::file_size(path) > 0)
+    throw InputError(path.string() +
+                     " already holds results: pass --resume to continue it, or another --out");
+}
+
+RunOutcome runExperiment(const ExperimentSpec& spec_in, const RunnerOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  const ExperimentContext ctx(spec);
   int jobs =
       o.jobs > 0 ? o.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ExperimentSpec spec = spec_in;
+  if (spec.suite && !spec.generated) {
+    checkOutputFree(o);
+    prepareSuiteInstances(spec, jobs, o.out_dir, /*write=*/true, o.progress ? &std::cerr : nullptr);
+  }
+  const ExperimentContext ctx(spec);
   RunOutcome out;
   out.cells_total = static_cast<long>(ctx.cells.size());
   std::set<std::string> done;

@@ -118,17 +118,31 @@ class Progress {
 // The pieces shared by the thread and the MPI runners.
 struct ExperimentContext {
   ExperimentSpec spec;
-  std::unique_ptr<ProblemFactory> factory;
+  /// One factory for a plain experiment (its starts are the tasks); one per instance for a suite.
+  std::vector<std::unique_ptr<ProblemFactory>> factories;
+  struct Task {
+    int factory = 0;  ///< index into factories
+    int start = 1;    ///< 1-based start of that factory
+    int variant = 0;  ///< index into methods (the arm's method options for a suite)
+  };
+  std::vector<Task> tasks;  ///< by 1-based Cell::start - 1
   std::vector<Cell> cells;
-  // One Method per spec method (methods are immutable; cells share them), and the Problems they
-  // need, by "<method index>|<start>".
-  std::vector<std::unique_ptr<Method>> methods;
+  // One Method per spec method and variant (methods are immutable; cells share them), and the
+  // Problems they need, by "<method index>|<task>".
+  std::vector<std::vector<std::unique_ptr<Method>>> methods;
   std::map<std::string, std::shared_ptr<const Problem>> problems;
 
+  /// `spec` must have its suite instances prepared (prepareSuiteInstances) if it is a suite.
   explicit ExperimentContext(const ExperimentSpec& s);
   std::string headerLine(int workers, int ranks) const;
   std::string runCell(const Cell& c, const std::atomic<bool>* stop) const;
+  const ProblemFactory& factoryOf(const Cell& c) const {
+    return *factories[static_cast<size_t>(tasks[static_cast<size_t>(c.start - 1)].factory)];
+  }
 };
+
+/// Throws InputError when --out is missing or already holds results without --resume.
+void checkOutputFree(const RunnerOptions& o);
 
 std::string prepareOutput(const ExperimentContext& ctx, const RunnerOptions& o, int workers,
                           int ranks, std::set<std::string>& done, long& skipped);

@@ -34,12 +34,34 @@ std::string recvString(int& source, int tag) {
 }
 }  // namespace
 
-RunOutcome runExperimentMpi(const ExperimentSpec& spec, const RunnerOptions& o) {
+RunOutcome runExperimentMpi(const ExperimentSpec& spec_in, const RunnerOptions& o) {
   int rank = 0, size = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
-  if (size < 2) return runExperiment(spec, o);
+  if (size < 2) return runExperiment(spec_in, o);
   const auto t0 = std::chrono::steady_clock::now();
+  ExperimentSpec spec = spec_in;
+  if (spec.suite && !spec.generated) {
+    // Rank 0 generates and writes the instances; the others then read them (deterministic
+    // either way, but generated once).
+    std::string error;
+    if (rank == 0) {
+      try {
+        checkOutputFree(o);
+        prepareSuiteInstances(spec, 1, o.out_dir, /*write=*/true,
+                              o.progress ? &std::cerr : nullptr);
+      } catch (const std::exception& e) {
+        error = e.what();
+      }
+    }
+    int failed = error.empty() ? 0 : 1;
+    MPI_Bcast(&failed, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (failed) {
+      if (rank == 0) throw InputError(error);
+      return RunOutcome{};
+    }
+    if (rank != 0) prepareSuiteInstances(spec, 1, o.out_dir, /*write=*/false);
+  }
   const ExperimentContext ctx(spec);  // every rank builds the same problems
   RunOutcome out;
   out.cells_total = static_cast<long>(ctx.cells.size());

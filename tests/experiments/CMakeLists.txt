@@ -22,3 +22,4 @@ imitate_add_test(experiments_panda_protocol_test SOURCES panda_protocol_test.cpp
   LIBS imitate::experiments nlohmann_json::nlohmann_json)
 imitate_add_test(experiments_modulation_methods_test SOURCES modulation_methods_test.cpp
   LIBS imitate::experiments)
+imitate_add_test(experiments_suite_test SOURCES suite_test.cpp LIBS imitate::experiments yaml-cpp)

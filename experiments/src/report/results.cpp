@@ -70,6 +70,13 @@ Cell parseCell(const json& j) {
   c.final_distance = number(j, "final_distance");
   c.clearance = number(j, "min_clearance");
   c.reward = number(j, "reward");
+  c.family = text(j, "family");
+  c.arm = text(j, "arm");
+  c.instance = text(j, "instance");
+  c.fidelity = number(j, "fidelity_rms");
+  c.path_length = number(j, "hand_path_length");
+  if (const auto p = j.find("reward_parts"); p != j.end() && p->is_object())
+    c.deviation = number(*p, "deviation");
   if (const auto h = j.find("reward_history"); h != j.end() && h->is_array()) {
     for (const auto& v : *h) c.history.push_back(v.is_number() ? v.get<double>() : kNaN);
   }

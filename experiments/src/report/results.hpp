@@ -29,6 +29,11 @@ struct Cell {
   int history_stride = 1;
   std::vector<Point> path;
   int group = -1;
+  // Suite cells (suite.hpp): the instance, and the solution's quality figures.
+  std::string family, arm, instance;
+  double fidelity = kNaN;     ///< RMS executed minus demonstrated velocity [rad/s]
+  double deviation = kNaN;    ///< the reward's deviation part
+  double path_length = kNaN;  ///< hand path length [m]
 
   double trialsToSuccess() const {
     return static_cast<double>(first_success_trial > 0 ? first_success_trial : trials);

@@ -18,6 +18,10 @@
 //   methods: [ds-only, nac, {name: nlopt:LN_COBYLA, options: {bound_radius: 1.0}}]
 //   quick: {starts: {indices: [1, 9, 16, 20]}, runs: 2, budget: {trials: 2000}}
 //
+// A benchmark suite (suite.hpp) is a spec with a `suite:` section instead of `scene` and
+// `starts`: methods x instances x runs; its quick variant may also narrow the suite and the
+// methods: quick: {suite: {families: [plate], arms: [hoap3], instances: 1}, methods: [...]}.
+//
 // Errors name the file, line and field.
 #pragma once
 
@@ -29,6 +33,7 @@
 
 #include "imitate/experiments/method_registry.hpp"
 #include "imitate/experiments/problem_setup.hpp"
+#include "imitate/experiments/suite.hpp"
 
 namespace imitate {
 
@@ -50,6 +55,13 @@ struct ExperimentSpec {
   std::optional<StartSelection> quick_starts;
   int quick_runs = 2;
   std::optional<Budget> quick_budget;
+  // A benchmark suite (suite.hpp): instances replace the scene's starts.
+  std::optional<SuiteSpec> suite;
+  /// The suite's certified instances; set by prepareSuiteInstances() (the runner calls it).
+  std::shared_ptr<const GeneratedSuite> generated;
+  std::vector<std::string> quick_families, quick_arms;  ///< empty: keep
+  int quick_instances = 0;                              ///< 0: keep
+  std::vector<MethodSpec> quick_methods;                ///< empty: keep
 
   /// Applies the quick variant (fewer starts, runs and trials) in place.
   void makeQuick();
@@ -65,5 +77,12 @@ const char* defaultExperimentYaml();
 ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& source,
                                    const std::string& base_dir = ".");
 ExperimentSpec loadExperimentSpec(const std::string& path);
+
+/// For a suite spec without instances: loads them from suite.instances_dir, or from
+/// `out_dir`/instances when a previous run of the same spec wrote them there, or generates them
+/// (on `jobs` threads) and, when `write` and `out_dir` is set, writes them to `out_dir`/instances.
+/// Does nothing for a spec that is not a suite.
+void prepareSuiteInstances(ExperimentSpec& spec, int jobs, const std::string& out_dir, bool write,
+                           std::ostream* log = nullptr);
 
 }  // namespace imitate

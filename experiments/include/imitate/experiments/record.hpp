@@ -18,6 +18,9 @@ struct CellInfo {
   int run = 0;
   std::uint64_t seed = 0;
   bool keep_path = false;  ///< also store the final hand path (for the report's figures)
+  // Suite cells (suite.hpp) also name their instance and carry the suite's quality figures.
+  bool suite = false;
+  std::string family, arm, instance;
 };
 
 /// Largest number of reward-history points a record keeps (longer histories are subsampled
