@@ -23,3 +23,8 @@ imitate_add_test(experiments_panda_protocol_test SOURCES panda_protocol_test.cpp
 imitate_add_test(experiments_modulation_methods_test SOURCES modulation_methods_test.cpp
   LIBS imitate::experiments)
 imitate_add_test(experiments_suite_test SOURCES suite_test.cpp LIBS imitate::experiments yaml-cpp)
+imitate_add_test(experiments_suite_protocol_test SOURCES suite_protocol_test.cpp
+  LIBS imitate::experiments nlohmann_json::nlohmann_json)
+add_dependencies(experiments_suite_protocol_test imitate)
+imitate_add_test(experiments_suite_report_test SOURCES suite_report_test.cpp
+  LIBS imitate::experiments nlohmann_json::nlohmann_json)
