@@ -41,8 +41,9 @@ methods:
   - xnes
   - modulation
   - modulation+cmaes
+# The quick slice: every family and arm, one instance each, six methods, a cap of 300 trials.
 quick:
-  suite: {families: [plate, slot, clutter], arms: [hoap3, panda], instances: 1}
+  suite: {instances: 1}
   methods: [ds-only, nac, cmaes, nlopt:LN_COBYLA, ompl+nac, modulation]
   runs: 1
   budget: {trials: 300}
