@@ -34,6 +34,7 @@ imitate_add_library(experiments
     src/report/suite_report.cpp
   FUZZ_SOURCES
     src/experiment_spec.cpp
+    src/suite.cpp
     src/problem_description.cpp
     src/problem_options.cpp
     src/problem_setup.cpp
@@ -89,3 +90,7 @@ if(MPI_CXX_FOUND)
 endif()
 install(TARGETS imitate RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES specs/paper.yaml specs/panda.yaml specs/paper_reference.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/specs)
+# The benchmark suite and its families (standard.yaml finds them in families/ beside it).
+install(FILES suites/standard.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/suites)
+install(DIRECTORY suites/families DESTINATION ${CMAKE_INSTALL_DATADIR}/imitate/suites
+  FILES_MATCHING PATTERN "*.yaml")

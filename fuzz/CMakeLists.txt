@@ -13,7 +13,8 @@ endif()
 
 if(IMITATE_BUILD_FUZZERS)
   set(IMITATE_FUZZ_TARGETS
-    demonstrations_csv scene_yaml experiment_spec model_json problem_json evaluate_line)
+    demonstrations_csv scene_yaml experiment_spec suite_family model_json problem_json
+    evaluate_line)
   foreach(t IN LISTS IMITATE_FUZZ_TARGETS)
     add_executable(fuzz_${t} fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE imitate_fuzz_entry)

@@ -22,6 +22,12 @@ void sceneYaml(const std::string& text) { (void)parseScene(text, "fuzz.yaml", ""
 
 void experimentSpec(const std::string& text) { (void)parseExperimentSpec(text, "fuzz.yaml", ""); }
 
+void suiteFamily(const std::string& text) {
+  const SuiteFamily f = parseSuiteFamily(text, "fuzz.yaml");
+  for (const auto& arm : f.arms)
+    for (int d = 1; d <= 3; ++d) (void)resolveFamilyScene(f, arm, 1, d);
+}
+
 void modelJson(const std::string& text) { (void)velocityModelFromJson(text, "fuzz.json"); }
 
 void problemJson(const std::string& text) { (void)setupFromDescriptionText(text, "fuzz.json"); }
@@ -38,6 +44,7 @@ const std::vector<Target>& targets() {
       {"demonstrations_csv", demonstrationsCsv},
       {"scene_yaml", sceneYaml},
       {"experiment_spec", experimentSpec},
+      {"suite_family", suiteFamily},
       {"model_json", modelJson},
       {"problem_json", problemJson},
       {"evaluate_line", evaluateLine},

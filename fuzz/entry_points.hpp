@@ -19,6 +19,9 @@ void demonstrationsCsv(const std::string& text);
 void sceneYaml(const std::string& text);
 /// experiments: experiment spec YAML (parseExperimentSpec, as loadExperimentSpec).
 void experimentSpec(const std::string& text);
+/// experiments: a benchmark suite's family file (parseSuiteFamily, as loadSuiteFamily, which
+/// resolves each arm's template once), then three more draws of each arm.
+void suiteFamily(const std::string& text);
 /// core: model JSON (velocityModelFromJson, as loadVelocityModel).
 void modelJson(const std::string& text);
 /// experiments: problem JSON of `imitate problem` (setupFromDescriptionText, as

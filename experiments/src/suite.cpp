@@ -36,6 +36,9 @@ using namespace yaml_fields;  // NOLINT: the shared field readers
 namespace {
 
 std::string readFile(const std::string& path, const char* what) {
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(path + ": cannot open " + what + " (not a file)");
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open " + what);
   std::stringstream ss;
@@ -116,8 +119,9 @@ class Resolver {
         }
         if (key == "integer") {
           const Eigen::VectorXd r = numbers(arg, field + ".integer", 2);
+          if (!(std::abs(r[0]) <= 1e9 && std::abs(r[1]) <= 1e9) || r[0] > r[1])
+            throw InputError(c_.where(arg, field) + ": integer needs lo <= hi within +-1e9");
           const long lo = std::lround(r[0]), hi = std::lround(r[1]);
-          if (lo > hi) throw InputError(c_.where(arg, field) + ": integer needs lo <= hi");
           const long v =
               lo + static_cast<long>(rng_.next() % static_cast<std::uint64_t>(hi - lo + 1));
           return YAML::Node(std::to_string(v));

@@ -1,0 +1,2 @@
+methods: [nac]
+suite: {families: [/dev/zero]}
