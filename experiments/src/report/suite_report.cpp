@@ -100,6 +100,9 @@ bool better(const Row& a, const Row& b) {
   return a.c90 < b.c90;
 }
 
+// Trial counts: "2,000" rather than "2e+03"; three significant digits below 100.
+std::string trialsText(double v) { return std::isnan(v) || v < 100 ? sig(v, 3) : thousands(v); }
+
 std::string pct(double v) { return std::isnan(v) ? "–" : fmt(100.0 * v, 0) + "%"; }
 
 std::string methodTableOf(const Block& b) {
@@ -109,9 +112,9 @@ std::string methodTableOf(const Block& b) {
      << "|---|---|---|---|---|---|---|---|---|\n";
   for (const Row& r : b.rows) {
     md << "| `" << mdEscape(r.method) << "` | " << r.successes << "/" << r.cells << " ("
-       << pct(r.success_rate) << ") | " << sig(r.t50, 3) << " / " << sig(r.t90, 3) << " / "
-       << sig(r.t98, 3) << " | " << sig(r.c50, 3) << " / " << sig(r.c90, 3) << " / "
-       << sig(r.c98, 3) << " | " << sig(r.w50, 2) << " / " << sig(r.w98, 2) << " | "
+       << pct(r.success_rate) << ") | " << trialsText(r.t50) << " / " << trialsText(r.t90) << " / "
+       << trialsText(r.t98) << " | " << trialsText(r.c50) << " / " << trialsText(r.c90) << " / "
+       << trialsText(r.c98) << " | " << sig(r.w50, 2) << " / " << sig(r.w98, 2) << " | "
        << fmt(r.fidelity, 3) << " | " << fmt(r.deviation, 2) << " | " << fmt(1000 * r.clearance, 1)
        << " | " << fmt(r.path_length, 3) << " |\n";
   }
@@ -372,8 +375,8 @@ ReportOutcome writeSuiteReport(const std::string& dir, const Results& r) {
       const bool yes = ratio >= 10.0 || hi - lo >= 0.2;
       discriminating += yes;
       disc << "| " << b.family << " | " << b.arm << " | `" << best->method << "` ("
-           << sig(best->c50, 3) << ") | `" << worst->method << "` (" << sig(worst->c50, 3) << ") | "
-           << fmt(ratio, 1) << "x | " << pct(best->success_rate) << " / "
+           << trialsText(best->c50) << ") | `" << worst->method << "` (" << trialsText(worst->c50)
+           << ") | " << fmt(ratio, 1) << "x | " << pct(best->success_rate) << " / "
            << pct(worst->success_rate) << " | " << fmt(100 * (hi - lo), 0) << " points | "
            << (yes ? "yes" : "no") << " |\n";
       ++best_count[best->method];
