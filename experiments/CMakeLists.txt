@@ -14,6 +14,9 @@ imitate_add_library(experiments
     src/problem_description.cpp
     src/experiment_spec.cpp
     src/suite.cpp
+    src/solution_library.cpp
+    src/warm_start.cpp
+    src/transfer.cpp
     src/record.cpp
     src/results_reader.cpp
     src/runner.cpp

@@ -13,7 +13,8 @@ endif()
 
 if(IMITATE_BUILD_FUZZERS)
   set(IMITATE_FUZZ_TARGETS
-    demonstrations_csv scene_yaml experiment_spec suite_family model_json problem_json
+    demonstrations_csv scene_yaml experiment_spec suite_family solution_library model_json
+    problem_json
     evaluate_line)
   foreach(t IN LISTS IMITATE_FUZZ_TARGETS)
     add_executable(fuzz_${t} fuzz_${t}.cpp)

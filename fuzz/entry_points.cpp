@@ -9,6 +9,7 @@
 #include "imitate/core/velocity_model.hpp"
 #include "imitate/experiments/experiment_spec.hpp"
 #include "imitate/experiments/problem_setup.hpp"
+#include "imitate/experiments/solution_library.hpp"
 
 namespace imitate::fuzz {
 
@@ -28,6 +29,13 @@ void suiteFamily(const std::string& text) {
     for (int d = 1; d <= 3; ++d) (void)resolveFamilyScene(f, arm, 1, d);
 }
 
+void solutionLibrary(const std::string& text) {
+  const SolutionLibrary lib = SolutionLibrary::parse(text, "fuzz.jsonl");
+  for (const auto& e : lib.entries())
+    for (ProposalKind k : {ProposalKind::kNearest, ProposalKind::kRegression})
+      (void)lib.propose(e.family, e.arm, e.features, k);
+}
+
 void modelJson(const std::string& text) { (void)velocityModelFromJson(text, "fuzz.json"); }
 
 void problemJson(const std::string& text) { (void)setupFromDescriptionText(text, "fuzz.json"); }
@@ -45,6 +53,7 @@ const std::vector<Target>& targets() {
       {"scene_yaml", sceneYaml},
       {"experiment_spec", experimentSpec},
       {"suite_family", suiteFamily},
+      {"solution_library", solutionLibrary},
       {"model_json", modelJson},
       {"problem_json", problemJson},
       {"evaluate_line", evaluateLine},

@@ -22,6 +22,9 @@ void experimentSpec(const std::string& text);
 /// experiments: a benchmark suite's family file (parseSuiteFamily, as loadSuiteFamily, which
 /// resolves each arm's template once), then three more draws of each arm.
 void suiteFamily(const std::string& text);
+/// experiments: a solution library's JSON lines (SolutionLibrary::parse, as load), then a
+/// nearest and a regression proposal for every family and arm in it.
+void solutionLibrary(const std::string& text);
 /// core: model JSON (velocityModelFromJson, as loadVelocityModel).
 void modelJson(const std::string& text);
 /// experiments: problem JSON of `imitate problem` (setupFromDescriptionText, as

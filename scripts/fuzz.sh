@@ -17,8 +17,8 @@ build=${2:-build/asan}
 shift $(($# > 2 ? 2 : $#))
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
-  targets=(demonstrations_csv scene_yaml experiment_spec suite_family model_json problem_json
-           evaluate_line)
+  targets=(demonstrations_csv scene_yaml experiment_spec suite_family solution_library model_json
+           problem_json evaluate_line)
 fi
 jobs=${FUZZ_JOBS:-2}
 

@@ -98,6 +98,16 @@ Problem Problem::withVelocityFilter(std::shared_ptr<const VelocityFilter> filter
   return p;
 }
 
+Problem Problem::withInitialParameters(const Eigen::Ref<const Eigen::VectorXd>& params) const {
+  if (params.size() != parameterCount())
+    throw InputError("initial parameters: expected " + std::to_string(parameterCount()) +
+                     " values (K x n velocity means), got " + std::to_string(params.size()));
+  if (!params.allFinite()) throw InputError("initial parameters: not finite");
+  Problem p = *this;
+  p.initial_ = params;
+  return p;
+}
+
 std::vector<std::string> Problem::parameterNames() const {
   std::vector<std::string> names;
   for (int k = 0; k < components(); ++k)

@@ -7,13 +7,14 @@
 #include "imitate/core/error.hpp"
 #include "imitate/core/trajectory_io.hpp"
 #include "imitate/experiments/method_registry.hpp"
+#include "imitate/experiments/warm_start.hpp"
 
 namespace imitate::cli {
 
 namespace {
 struct AdaptArgs {
   ProblemFlags problem;
-  std::string method = "nac", log, out;
+  std::string method = "nac", log, out, warm_start;
   std::uint64_t seed = 1;
   long budget = Budget{}.max_trials;
   long rollouts = 0;
@@ -87,6 +88,9 @@ void registerAdaptCommand(CLI::App& app) {
   sub->add_flag("--continue", a->keep_going,
                 "Continue to the budget after the first success instead of stopping there");
   sub->add_option("--set", a->set, "Method option key=value (repeatable)");
+  sub->add_option("--warm-start", a->warm_start,
+                  "Start from these velocity means: a JSON file with \"means\" (K x n, row-major; "
+                  "e.g. a line of a solution library). The first trial is their rollout");
   sub->add_option("--log", a->log, "Per-trial CSV: trial,reward,final_distance,collided,success");
   sub->add_option("--out", a->out, "Trajectory CSV of the final rollout (the reproduce format)");
   addCommand(app, sub, [a]() {
@@ -97,7 +101,9 @@ void registerAdaptCommand(CLI::App& app) {
     }
     // The method first: it validates the name and the options before any work, and says what
     // it needs of the Problem, which is then built once (one scene, one collision world).
-    const auto method = makeMethod(spec);
+    std::shared_ptr<const Method> method = makeMethod(spec);
+    if (!a->warm_start.empty())
+      method = std::make_shared<WarmStartMethod>(method, loadWarmStartMeans(a->warm_start));
     const ProblemRequirements req = method->requirements();
     ProblemSetup setup = a->problem.toSetup();
     req.apply(setup.options);
@@ -114,6 +120,10 @@ void registerAdaptCommand(CLI::App& app) {
     if (!a->out.empty() && s.final_rollout)
       writeTrajectoryCsv(s.final_rollout->traj, rp.problem->arm(), a->out);
     nlohmann::json j = summaryJson(s, a->seed, method->options());
+    // The adapted means (the best trial's), e.g. for a solution library or --warm-start.
+    if (s.best_params.size() > 0)
+      j["means"] =
+          std::vector<double>(s.best_params.data(), s.best_params.data() + s.best_params.size());
     j["model"] = rp.model_source;
     j["scene"] = rp.scene_source;
     j["contact"] = a->problem.option("contact");

@@ -1,6 +1,7 @@
 // `imitate experiment` and `imitate report`.
 #include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -8,6 +9,7 @@
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/report.hpp"
 #include "imitate/experiments/runner.hpp"
+#include "imitate/experiments/transfer.hpp"
 
 #ifdef IMITATE_WITH_MPI
 #include <mpi.h>
@@ -132,6 +134,45 @@ void registerExperimentCommands(CLI::App& app) {
       writeSuite(g, a->out);
       std::cout << g.instances.size() << " instances written to " << a->out << " in "
                 << g.wall_time_s << " s\n";
+    });
+  }
+  {
+    struct TransferArgs {
+      std::string config, out;
+      bool quick = false;
+      int jobs = 0, min_library = 10;
+    };
+    auto a = std::make_shared<TransferArgs>();
+    CLI::App* suite = app.get_subcommand("suite");
+    auto* sub = suite->add_subcommand(
+        "transfer",
+        "Reuse when the obstacle moves: learn each instance of the suite's families cold and "
+        "warm-started from the solutions of the instances before it (nearest and regression "
+        "proposals); writes DIR/transfer.md, transfer.jsonl, transfer.csv and library.jsonl");
+    sub->add_option("--config", a->config,
+                    "Suite spec YAML (e.g. experiments/suites/transfer.yaml)")
+        ->required();
+    sub->add_option("--out", a->out, "Output directory")->required();
+    sub->add_flag("--quick", a->quick, "The spec's quick variant");
+    sub->add_option("--jobs,-j", a->jobs, "Worker threads (default: the number of cores)")
+        ->transform(inRange<int>(OptionRange::closed(0, 1024)));
+    sub->add_option("--min-library", a->min_library,
+                    "The summary's instances have at least this many earlier solutions")
+        ->capture_default_str()
+        ->transform(inRange<int>(OptionRange::closed(0, 100000)));
+    addCommand(app, sub, [a]() {
+      ExperimentSpec spec = loadExperimentSpec(a->config);
+      if (a->quick) spec.makeQuick();
+      TransferOptions o;
+      o.out_dir = a->out;
+      o.jobs = a->jobs;
+      o.min_library = a->min_library;
+      const TransferOutcome t = runTransfer(spec, o);
+      std::ifstream md(std::filesystem::path(a->out) / "transfer.md");
+      std::string line;
+      while (std::getline(md, line) && line.rfind("## ", 0) != 0) std::cout << line << "\n";
+      std::cerr << "transfer: " << t.rows.size() << " runs in " << t.wall_time_s << " s; "
+                << (std::filesystem::path(a->out) / "transfer.md").string() << "\n";
     });
   }
   {

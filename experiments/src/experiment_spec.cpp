@@ -13,6 +13,7 @@
 
 #include "imitate/core/error.hpp"
 #include "imitate/core/stable_hash.hpp"
+#include "imitate/experiments/solution_library.hpp"
 #include "problem_options_json.hpp"
 #include "yaml_fields.hpp"
 
@@ -277,7 +278,7 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   checkKeys(c, root, "",
             {"name", "scene", "demos", "model", "problem", "starts", "runs", "budget", "seed",
-             "methods", "quick", "suite"});
+             "methods", "quick", "suite", "warm_start"});
   if (root["suite"])
     for (const char* k : {"scene", "starts"})
       if (root[k])
@@ -346,6 +347,24 @@ ExperimentSpec parseExperimentSpec(const std::string& yaml, const std::string& s
     s.seed = static_cast<std::uint64_t>(integer(c, root["seed"], "seed", 0, (1L << 62)));
   if (root["methods"]) s.methods = parseMethods(c, root["methods"], "methods");
   if (root["suite"]) s.suite = parseSuite(c, root["suite"], base_dir);
+  if (root["warm_start"]) {
+    const YAML::Node& w = root["warm_start"];
+    checkKeys(c, w, "warm_start", {"library", "proposal"});
+    if (!root["suite"])
+      throw InputError(c.where(w, "warm_start") +
+                       " needs a 'suite' section (proposals come from an instance's features)");
+    if (!w["library"]) throw InputError(c.where(w, "warm_start") + ": missing field 'library'");
+    s.warm_start_library =
+        resolvePath(base_dir, scalar<std::string>(c, w["library"], "warm_start.library"));
+    if (w["proposal"]) {
+      s.warm_start_proposal = scalar<std::string>(c, w["proposal"], "warm_start.proposal");
+      try {
+        (void)parseProposalKind(s.warm_start_proposal);
+      } catch (const InputError& e) {
+        throw InputError(c.where(w["proposal"], "warm_start.proposal") + ": " + e.what());
+      }
+    }
+  }
   if (root["quick"]) {
     const YAML::Node& q = root["quick"];
     checkKeys(c, q, "quick", {"starts", "runs", "budget", "suite", "methods"});
@@ -458,6 +477,16 @@ std::string ExperimentSpec::toJson() const {
     j.erase("starts");
     j.erase("custom_starts");
   }
+  if (!warm_start_library.empty())
+    j["warm_start"] = {{"library", warm_start_library},
+                       {"library_hash",
+                        [&] {
+                          std::ifstream in(warm_start_library);
+                          std::stringstream ss;
+                          ss << in.rdbuf();
+                          return fnv1a64Hex(ss.str());
+                        }()},
+                       {"proposal", warm_start_proposal}};
   return j.dump();
 }
 

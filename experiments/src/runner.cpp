@@ -27,6 +27,8 @@
 #include "imitate/core/velocity_model.hpp"
 #include "imitate/experiments/record.hpp"
 #include "imitate/experiments/results_reader.hpp"
+#include "imitate/experiments/solution_library.hpp"
+#include "imitate/experiments/warm_start.hpp"
 #include "runner_internal.hpp"
 
 #ifndef IMITATE_GIT_REVISION
@@ -141,6 +143,17 @@ ExperimentContext::ExperimentContext(const ExperimentSpec& s) : spec(s) {
     methods.push_back(std::move(ms));
   }
   cells = experimentCells(spec, static_cast<int>(tasks.size()));
+  if (!spec.warm_start_library.empty()) {
+    const SolutionLibrary lib = SolutionLibrary::load(spec.warm_start_library);
+    const ProposalKind kind = parseProposalKind(spec.warm_start_proposal);
+    for (const SuiteInstance& inst : spec.generated->instances) {
+      try {
+        proposals.push_back(lib.propose(inst.family, inst.arm, inst.features, kind));
+      } catch (const InputError& e) {
+        throw InputError(spec.warm_start_library + ": instance " + inst.id + ": " + e.what());
+      }
+    }
+  }
   // Build every Problem up front (cheap), so workers only read. Each Problem is built as its
   // method requires (Method::requirements()).
   for (const Cell& c : cells) {
@@ -189,7 +202,15 @@ std::string ExperimentContext::runCell(const Cell& c, const std::atomic<bool>* s
   budget.cancel = stop;
   const std::uint64_t seed = cellSeed(spec, c);
   Rng rng(seed);
-  const Summary s = method->solve(*problem, budget, rng);
+  Summary s;
+  if (!proposals.empty()) {
+    // A non-owning view of the shared method for the wrapper.
+    const std::shared_ptr<const Method> inner(method, [](const Method*) {});
+    s = WarmStartMethod(inner, proposals[static_cast<size_t>(c.start - 1)])
+            .solve(*problem, budget, rng);
+  } else {
+    s = method->solve(*problem, budget, rng);
+  }
   if (s.status == Status::kCancelled) return "";
   CellInfo info;
   info.key = cellKey(spec, c);

@@ -131,6 +131,8 @@ struct ExperimentContext {
   // Problems they need, by "<method index>|<task>".
   std::vector<std::vector<std::unique_ptr<Method>>> methods;
   std::map<std::string, std::shared_ptr<const Problem>> problems;
+  /// Warm-start proposals per task (spec.warm_start_library); empty: cold starts.
+  std::vector<Eigen::VectorXd> proposals;
 
   /// `spec` must have its suite instances prepared (prepareSuiteInstances) if it is a suite.
   explicit ExperimentContext(const ExperimentSpec& s);

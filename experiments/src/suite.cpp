@@ -115,7 +115,9 @@ class Resolver {
         if (key == "uniform") {
           const Eigen::VectorXd r = numbers(arg, field + ".uniform", 2);
           if (!(r[0] <= r[1])) throw InputError(c_.where(arg, field) + ": uniform needs lo <= hi");
-          return numberNode(rng_.uniform(r[0], r[1]));
+          const double v = rng_.uniform(r[0], r[1]);
+          features_.push_back(v);
+          return numberNode(v);
         }
         if (key == "integer") {
           const Eigen::VectorXd r = numbers(arg, field + ".integer", 2);
@@ -124,12 +126,14 @@ class Resolver {
           const long lo = std::lround(r[0]), hi = std::lround(r[1]);
           const long v =
               lo + static_cast<long>(rng_.next() % static_cast<std::uint64_t>(hi - lo + 1));
+          features_.push_back(static_cast<double>(v));
           return YAML::Node(std::to_string(v));
         }
         if (key == "choice") {
           if (!arg.IsSequence() || arg.size() == 0)
             throw InputError(c_.where(arg, field + ".choice") + " must be a non-empty list");
           const size_t i = static_cast<size_t>(rng_.next() % arg.size());
+          features_.push_back(static_cast<double>(i));
           return resolve(arg[i], field + ".choice[" + std::to_string(i) + "]");
         }
         if (key == "add") {
@@ -155,6 +159,8 @@ class Resolver {
   }
 
   Rng& rng() { return rng_; }
+  /// Every value drawn so far, in order (uniform and integer values, choice indices).
+  std::vector<double>& features() { return features_; }
 
  private:
   void checkKeysAny(const YAML::Node& n, const std::string& field) const {
@@ -173,6 +179,7 @@ class Resolver {
   const Ctx& c_;
   Rng& rng_;
   std::map<std::string, YAML::Node> vars_;
+  std::vector<double> features_;
 };
 
 YAML::Node boxNode(const std::string& name, const Eigen::Vector3d& center,
@@ -224,7 +231,7 @@ void expandWindowWall(const Ctx& c, const YAML::Node& o, const std::string& f, Y
 
 // `count` random boxes and spheres in a region (the macro `random`).
 void expandRandom(const Ctx& c, const YAML::Node& o, const std::string& f, Rng& rng,
-                  YAML::Node& out) {
+                  std::vector<double>& drawn, YAML::Node& out) {
   checkKeys(c, o, f, {"name", "type", "count", "region", "types", "size"});
   for (const char* k : {"name", "count", "region", "size"})
     if (!o[k]) throw InputError(c.where(o, f) + ": missing field '" + k + "'");
@@ -252,28 +259,34 @@ void expandRandom(const Ctx& c, const YAML::Node& o, const std::string& f, Rng& 
     }
   }
   for (long i = 1; i <= count; ++i) {
-    const std::string& type = types[rng.next() % types.size()];
+    const size_t ti = static_cast<size_t>(rng.next() % types.size());
+    const std::string& type = types[ti];
+    drawn.push_back(static_cast<double>(ti));
     Eigen::Vector3d center;
-    for (int a = 0; a < 3; ++a) center[a] = rng.uniform(lo[a], hi[a]);
+    for (int a = 0; a < 3; ++a) drawn.push_back(center[a] = rng.uniform(lo[a], hi[a]));
     const std::string id = name + std::to_string(i);
     if (type == "sphere") {
       YAML::Node s(YAML::NodeType::Map);
       s["name"] = id;
       s["type"] = "sphere";
       s["center"] = vec3Node(center);
-      s["radius"] = numberNode(rng.uniform(sz[0], sz[1]) / 2);
+      const double d = rng.uniform(sz[0], sz[1]);
+      drawn.push_back(d);
+      s["radius"] = numberNode(d / 2);
       s.SetStyle(YAML::EmitterStyle::Flow);
       out.push_back(s);
     } else {
       Eigen::Vector3d size;
-      for (int a = 0; a < 3; ++a) size[a] = rng.uniform(sz[0], sz[1]);
+      for (int a = 0; a < 3; ++a) drawn.push_back(size[a] = rng.uniform(sz[0], sz[1]));
       const double yaw = rng.uniform(-3.14159265358979, 3.14159265358979);
+      drawn.push_back(yaw);
       out.push_back(boxNode(id, center, size, Eigen::Vector3d(0, 0, yaw)));
     }
   }
 }
 
-YAML::Node expandObstacles(const Ctx& c, const YAML::Node& list, Rng& rng) {
+YAML::Node expandObstacles(const Ctx& c, const YAML::Node& list, Rng& rng,
+                           std::vector<double>& drawn) {
   if (!list.IsSequence()) throw InputError(c.where(list, "scene.obstacles") + " must be a list");
   YAML::Node out(YAML::NodeType::Sequence);
   for (size_t i = 0; i < list.size(); ++i) {
@@ -283,7 +296,7 @@ YAML::Node expandObstacles(const Ctx& c, const YAML::Node& list, Rng& rng) {
     if (type == "window_wall") {
       expandWindowWall(c, o, f, out);
     } else if (type == "random") {
-      expandRandom(c, o, f, rng, out);
+      expandRandom(c, o, f, rng, drawn, out);
     } else {
       YAML::Node copy = YAML::Clone(o);
       copy.SetStyle(YAML::EmitterStyle::Flow);
@@ -354,7 +367,7 @@ SuiteFamily loadSuiteFamily(const std::string& path) {
   return parseSuiteFamily(readFile(path, "family file"), path);
 }
 
-std::string resolveFamilyScene(const SuiteFamily& family, const std::string& arm,
+ResolvedDraw resolveFamilyDraw(const SuiteFamily& family, const std::string& arm,
                                std::uint64_t seed, int draw) {
   const Ctx c{family.source};
   const YAML::Node root = loadYaml(family.text, family.source);
@@ -366,10 +379,16 @@ std::string resolveFamilyScene(const SuiteFamily& family, const std::string& arm
   if (t["vars"]) r.addVars(t["vars"]);
   YAML::Node scene = r.resolve(t["scene"], "scene");
   if (!scene.IsMap()) throw InputError(c.where(t["scene"], "scene") + " must be a mapping");
-  if (scene["obstacles"]) scene["obstacles"] = expandObstacles(c, scene["obstacles"], rng);
+  if (scene["obstacles"])
+    scene["obstacles"] = expandObstacles(c, scene["obstacles"], rng, r.features());
   YAML::Emitter e;
   e << scene;
-  return std::string(e.c_str()) + "\n";
+  return {std::string(e.c_str()) + "\n", r.features()};
+}
+
+std::string resolveFamilyScene(const SuiteFamily& family, const std::string& arm,
+                               std::uint64_t seed, int draw) {
+  return resolveFamilyDraw(family, arm, seed, draw).scene_yaml;
 }
 
 MethodSpec suiteMethod(const ExperimentSpec& spec, int m, const std::string& arm) {
@@ -392,7 +411,9 @@ DrawResult certifyDraw(const ExperimentSpec& spec, const SuiteFamily& fam, const
   out.instance.family = fam.name;
   out.instance.arm = arm;
   out.instance.draw = draw;
-  out.instance.scene_yaml = resolveFamilyScene(fam, arm, spec.seed, draw);
+  ResolvedDraw rd = resolveFamilyDraw(fam, arm, spec.seed, draw);
+  out.instance.scene_yaml = std::move(rd.scene_yaml);
+  out.instance.features = std::move(rd.features);
   ProblemSetup setup = spec.setup;
   setup.scene_path.clear();
   setup.scene_yaml = out.instance.scene_yaml;
@@ -566,6 +587,7 @@ void writeSuite(const GeneratedSuite& suite, const std::string& dir) {
               {"plan_waypoints", i.plan_waypoints},
               {"ds_final_distance", i.ds_final_distance},
               {"ds_collided", i.ds_collided},
+              {"features", i.features},
               {"certificate", i.certificate}};
     index += j.dump() + "\n";
   }
@@ -614,6 +636,7 @@ GeneratedSuite loadSuite(const std::string& dir) {
       i.plan_waypoints = j.value("plan_waypoints", 0);
       i.ds_final_distance = j.value("ds_final_distance", 0.0);
       i.ds_collided = j.value("ds_collided", false);
+      if (j.contains("features")) i.features = j.at("features").get<std::vector<double>>();
       if (j.contains("certificate"))
         i.certificate = j.at("certificate").get<std::vector<std::vector<double>>>();
       const std::string file = j.at("file").get<std::string>();

@@ -28,3 +28,8 @@ imitate_add_test(experiments_suite_protocol_test SOURCES suite_protocol_test.cpp
 add_dependencies(experiments_suite_protocol_test imitate)
 imitate_add_test(experiments_suite_report_test SOURCES suite_report_test.cpp
   LIBS imitate::experiments nlohmann_json::nlohmann_json)
+imitate_add_test(experiments_solution_library_test SOURCES solution_library_test.cpp
+  LIBS imitate::experiments)
+imitate_add_test(experiments_warm_start_test SOURCES warm_start_test.cpp
+  LIBS imitate::experiments imitate_test_support)
+imitate_add_test(experiments_transfer_test SOURCES transfer_test.cpp LIBS imitate::experiments)

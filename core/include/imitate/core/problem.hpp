@@ -86,6 +86,11 @@ class Problem {
   /// The same Problem (arm, model, options, start, goal, contact model) whose rollouts run
   /// through `filter` (null: none).
   Problem withVelocityFilter(std::shared_ptr<const VelocityFilter> filter) const;
+  /// The same Problem whose initial parameters (the first trial every method proposes) are
+  /// `params` (dim parameterCount(), row-major K x n [rad/s]): a warm start. The reward's
+  /// reference, firstProfile(), stays the demonstrated profile. Throws InputError for a wrong
+  /// size or a non-finite value.
+  Problem withInitialParameters(const Eigen::Ref<const Eigen::VectorXd>& params) const;
 
   int dim() const { return model_.outputDim(); }
   int components() const { return model_.gmm.size(); }

@@ -21,6 +21,7 @@
 // A benchmark suite (suite.hpp) is a spec with a `suite:` section instead of `scene` and
 // `starts`: methods x instances x runs; its quick variant may also narrow the suite and the
 // methods: quick: {suite: {families: [plate], arms: [hoap3], instances: 1}, methods: [...]}.
+// A suite spec may warm-start every cell: warm_start: {library: lib.jsonl, proposal: nearest}.
 //
 // Errors name the file, line and field.
 #pragma once
@@ -62,6 +63,11 @@ struct ExperimentSpec {
   std::vector<std::string> quick_families, quick_arms;  ///< empty: keep
   int quick_instances = 0;                              ///< 0: keep
   std::vector<MethodSpec> quick_methods;                ///< empty: keep
+  /// Warm starts (suite specs; warm_start.hpp, solution_library.hpp): `warm_start: {library:
+  /// FILE, proposal: nearest|regression}` starts every cell from the library's proposal for its
+  /// instance (entries of the instance's family and arm, any method). Empty: cold starts.
+  std::string warm_start_library;
+  std::string warm_start_proposal = "nearest";
 
   /// Applies the quick variant (fewer starts, runs and trials) in place.
   void makeQuick();

@@ -97,6 +97,10 @@ struct SuiteInstance {
   std::vector<std::vector<double>> certificate;
   double ds_final_distance = 0;  ///< the DS alone's final joint distance to the goal [rad]
   bool ds_collided = false;      ///< the DS alone touched an obstacle
+  /// The values the draw drew, in template order (uniform and integer values, choice indices,
+  /// the random macro's types, centres and sizes): the instance's features, a fixed layout per
+  /// family and arm unless a count varies (solution_library.hpp uses them).
+  std::vector<double> features;
 };
 
 /// Draw outcomes per family and arm.
@@ -128,6 +132,13 @@ struct GeneratedSuite {
 SuiteFamily loadSuiteFamily(const std::string& path);
 SuiteFamily parseSuiteFamily(const std::string& yaml, const std::string& source);
 
+/// A resolved draw: the scene text and the values drawn (SuiteInstance::features).
+struct ResolvedDraw {
+  std::string scene_yaml;
+  std::vector<double> features;
+};
+ResolvedDraw resolveFamilyDraw(const SuiteFamily& family, const std::string& arm,
+                               std::uint64_t seed, int draw);
 /// The resolved scene YAML of draw `draw` of `family` for `arm` (placeholders drawn, macros
 /// expanded). Throws InputError for a bad template.
 std::string resolveFamilyScene(const SuiteFamily& family, const std::string& arm,

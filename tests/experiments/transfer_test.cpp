@@ -1,0 +1,81 @@
+// The transfer experiment (transfer.hpp) on the transfer spec's quick slice: warm runs use the
+// library of the earlier instances only, the proposal is trial 1, the library file holds every
+// cold success, and the rows are the same for 1 and 2 threads.
+#include "imitate/experiments/transfer.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "imitate/experiments/solution_library.hpp"
+
+namespace imitate {
+namespace {
+
+namespace fs = std::filesystem;
+
+TransferOutcome run(const std::string& name, int jobs) {
+  ExperimentSpec spec = loadExperimentSpec(IMITATE_SOURCE_DIR "/experiments/suites/transfer.yaml");
+  spec.makeQuick();
+  TransferOptions o;
+  o.out_dir =
+      (fs::temp_directory_path() / ("imitate_transfer_" + name + "_" + std::to_string(::getpid())))
+          .string();
+  fs::remove_all(o.out_dir);
+  o.jobs = jobs;
+  o.min_library = 2;
+  o.progress = false;
+  return runTransfer(spec, o);
+}
+
+std::string text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Transfer, WarmRunsUseEarlierInstancesAndAreTheSameForAnyJobs) {
+  const TransferOutcome a = run("a", 2);
+  const TransferOutcome b = run("b", 1);
+  const fs::path da =
+      fs::temp_directory_path() / ("imitate_transfer_a_" + std::to_string(::getpid()));
+  const fs::path db =
+      fs::temp_directory_path() / ("imitate_transfer_b_" + std::to_string(::getpid()));
+  EXPECT_EQ(text(da / "transfer.jsonl"), text(db / "transfer.jsonl"));
+  EXPECT_EQ(text(da / "library.jsonl"), text(db / "library.jsonl"));
+  const SolutionLibrary lib = SolutionLibrary::load((da / "library.jsonl").string());
+  // 4 instances x 2 methods cold; warm rows only where an earlier instance was solved, with a
+  // library of the earlier cold successes of the same method.
+  int cold = 0;
+  std::map<std::pair<std::string, int>, bool> solved;
+  for (const auto& r : a.rows)
+    if (r.mode == "cold") {
+      ++cold;
+      solved[{r.method, r.index}] = r.success;
+      EXPECT_EQ(r.library_size, 0);
+    }
+  EXPECT_EQ(cold, 8);
+  long stored = 0;
+  for (const auto& [k, ok] : solved) stored += ok;
+  EXPECT_EQ(static_cast<long>(lib.entries().size()), stored);
+  for (const auto& r : a.rows) {
+    if (r.mode == "cold") continue;
+    int earlier = 0;
+    for (int j = 1; j < r.index; ++j) earlier += solved[{r.method, j}];
+    EXPECT_EQ(r.library_size, earlier) << r.instance << " " << r.method;
+    EXPECT_GE(r.trials, 1);
+    if (r.proposal_success) {
+      EXPECT_EQ(r.trials, 1);
+    }
+  }
+  EXPECT_TRUE(fs::exists(da / "transfer.md"));
+  fs::remove_all(da);
+  fs::remove_all(db);
+}
+
+}  // namespace
+}  // namespace imitate
