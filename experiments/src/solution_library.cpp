@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <tuple>
 
 #include "imitate/core/error.hpp"
 
@@ -94,9 +95,15 @@ Eigen::VectorXd SolutionLibrary::propose(const std::string& family, const std::s
   }
   int best = 0;
   double best_d = std::numeric_limits<double>::infinity();
+  // The nearest entry; among equally near ones (the same instance solved by several methods)
+  // a verified one, then the one found in fewer trials, then the first stored.
+  auto rank = [&](int j) {
+    const StoredSolution& e = entries_[static_cast<size_t>(idx[static_cast<size_t>(j)])];
+    return std::make_tuple(!e.verified, e.trials);
+  };
   for (int j = 0; j < n; ++j) {
     const double dist = (F.col(j) - q).squaredNorm();
-    if (dist < best_d) {
+    if (dist < best_d || (dist == best_d && rank(j) < rank(best))) {
       best_d = dist;
       best = j;
     }

@@ -12,9 +12,11 @@
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
+#include "imitate/baselines/ompl_method.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/solution_library.hpp"
 #include "imitate/experiments/warm_start.hpp"
@@ -129,6 +131,18 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
         means = s.final_params;
         ok = true;
       }
+      if (!ok && s.final_rollout) {
+        // A method whose trials explore around its means (NAC) succeeded with a rollout its
+        // means alone need not reproduce: the least-squares means whose profile follows that
+        // rollout's velocities (as OMPL's projection does), when their own rollout succeeds.
+        const Trajectory& tr = s.final_rollout->traj;
+        const Eigen::MatrixXd V = tr.dq.rightCols(tr.dq.cols() - 1);
+        const Eigen::VectorXd projected = OmplMethod::projectVelocitiesToMeans(*p, V);
+        if (p->evaluate(projected, *ws).success) {
+          means = projected;
+          ok = true;
+        }
+      }
       if (means.size() != p->parameterCount()) continue;
       e.means.assign(means.data(), means.data() + means.size());
       e.trials = s.first_success_trial;
@@ -138,7 +152,7 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
     }
   all.save((dir / "library.jsonl").string());
 
-  // 3. Warm runs: from the library of the earlier instances (same family, arm and method).
+  // 3. Warm runs: from the library of the earlier instances (same family and arm, any method).
   struct Warm {
     int m, start;
     ProposalKind kind;
@@ -154,14 +168,21 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
       for (int j = 1; j <= N; ++j) {
         const SuiteInstance& other = instances[static_cast<size_t>(j - 1)];
         const int e = entry_of[static_cast<size_t>(m * N + j - 1)];
-        if (e < 0 || other.family != inst.family || other.arm != inst.arm ||
-            other.index >= inst.index)
+        (void)e;
+        if (other.family != inst.family || other.arm != inst.arm || other.index >= inst.index)
           continue;
-        before.add(all.entries()[static_cast<size_t>(e)]);
+        // Every method's solution of an earlier instance: what worked last time, whoever found
+        // it (a method's own library is the subset of its entries).
+        for (int mm = 0; mm < M; ++mm) {
+          const int em = entry_of[static_cast<size_t>(mm * N + j - 1)];
+          if (em >= 0) before.add(all.entries()[static_cast<size_t>(em)]);
+        }
       }
       if (before.entries().empty()) continue;
       for (ProposalKind kind : {ProposalKind::kNearest, ProposalKind::kRegression}) {
-        Warm w{m, start, kind, static_cast<int>(before.entries().size()), {}, {}};
+        std::set<std::string> solved;
+        for (const auto& e : before.entries()) solved.insert(e.instance);
+        Warm w{m, start, kind, static_cast<int>(solved.size()), {}, {}};
         w.proposal = before.propose(inst.family, inst.arm, inst.features, kind);
         warm.push_back(std::move(w));
       }
@@ -255,12 +276,12 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
   std::ostringstream md;
   md << "# Transfer: reuse when the obstacle moves\n\n"
      << "Each instance of a family is learned cold (from the demonstration) and warm (from a "
-        "proposal made from the library of the cold solutions of the instances before it, same "
-        "method, family and arm; the proposal is trial 1). Same seed for both. Cap "
+        "proposal made from the library of the cold solutions, by every method, of the instances "
+        "before it in the same family and arm; the proposal is trial 1). Same seed for both. Cap "
      << cap
      << " trials; failures count as the cap. The table covers the instances whose library "
-        "held at least "
-     << o.min_library << " solutions. Wall time " << num(out.wall_time_s) << " s.\n\n"
+        "held solutions of at least "
+     << o.min_library << " earlier instances. Wall time " << num(out.wall_time_s) << " s.\n\n"
      << "| family | arm | method | instances | cold: success, median trials | nearest: success, "
         "median trials, proposal alone | regression: success, median trials, proposal alone | "
         "warm / cold (best proposal) |\n|---|---|---|---|---|---|---|---|\n";
@@ -294,22 +315,23 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
        << " |\n";
   }
   md << "\n## Trials against library size\n\nPer family, arm and method: the trials (failures "
-        "at the cap) at each instance, whose library size is its index - 1 (`transfer.csv` has "
-        "every run).\n\n";
+        "at the cap) at each instance, in order, with the size of the library its proposals came "
+        "from (`transfer.csv` has every run).\n\n";
   std::map<std::tuple<std::string, std::string, std::string>,
-           std::map<int, std::map<std::string, long>>>
+           std::map<int, std::map<std::string, const TransferRow*>>>
       curve;
-  for (const auto& r : out.rows) curve[{r.family, r.arm, r.method}][r.index][r.mode] = r.trials;
+  for (const auto& r : out.rows) curve[{r.family, r.arm, r.method}][r.index][r.mode] = &r;
   for (const auto& [k, per] : curve) {
     md << "### " << std::get<0>(k) << ", " << std::get<1>(k) << ", `" << std::get<2>(k)
-       << "`\n\n| library size | cold | nearest | regression |\n|---|---|---|---|\n";
+       << "`\n\n| instance | library size | cold | nearest | regression |\n|---|---|---|---|---|\n";
     for (const auto& [index, modes] : per) {
       auto v = [&](const char* m) {
         const auto it = modes.find(m);
-        return it == modes.end() ? std::string("–") : std::to_string(it->second);
+        return it == modes.end() ? std::string("–") : std::to_string(it->second->trials);
       };
-      md << "| " << index - 1 << " | " << v("cold") << " | " << v("nearest") << " | "
-         << v("regression") << " |\n";
+      const auto w = modes.find("nearest");
+      md << "| " << index << " | " << (w == modes.end() ? 0 : w->second->library_size) << " | "
+         << v("cold") << " | " << v("nearest") << " | " << v("regression") << " |\n";
     }
     md << "\n";
   }

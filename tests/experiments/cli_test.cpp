@@ -232,9 +232,35 @@ TEST(Cli, AdaptPrintsTheSummaryAndWritesLogAndTrajectory) {
   EXPECT_EQ(k["reward"], j["reward"]);
 }
 
+TEST(Cli, AdaptWarmStartedFromItsOwnMeansSucceedsInOneTrial) {
+  const fs::path d = tempDir("warm");
+  const Result cold = run("adapt --method cmaes --start-index 4 --seed 3 --budget 500");
+  ASSERT_EQ(cold.code, 0) << cold.err;
+  const auto c = nlohmann::json::parse(cold.out);
+  ASSERT_TRUE(c["success"].get<bool>());
+  ASSERT_GT(c["trials"].get<long>(), 1);
+  ASSERT_EQ(c["means"].size(), 24u);  // 6 Gaussians x 4 joints
+  write(d / "means.json", cold.out);
+  const Result warm =
+      run("adapt --method cmaes --start-index 4 --seed 3 --budget 500 "
+          "--warm-start " +
+          (d / "means.json").string());
+  ASSERT_EQ(warm.code, 0) << warm.err;
+  const auto w = nlohmann::json::parse(warm.out);
+  EXPECT_TRUE(w["success"].get<bool>());
+  EXPECT_EQ(w["trials"], 1);
+  EXPECT_EQ(w["properties"]["warm_start_proposal_success"], 1.0);
+  // A file without means, or means of the wrong size: a clear error.
+  write(d / "bad.json", "{\"means\": [1, 2]}");
+  const Result bad = run("adapt --method cmaes --start-index 4 --seed 3 --warm-start " +
+                         (d / "bad.json").string());
+  EXPECT_NE(bad.code, 0);
+  EXPECT_NE(bad.err.find("expected 24 values"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* c :
-       {"demos", "learn", "gmr", "reproduce", "check", "scene", "adapt", "problem", "evaluate"}) {
+  for (const char* c : {"demos", "learn", "gmr", "reproduce", "check", "scene", "adapt", "problem",
+                        "evaluate", "experiment", "report", "suite generate", "suite transfer"}) {
     const Result r = run(std::string(c) + " --help");
     EXPECT_EQ(r.code, 0) << c;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << c;

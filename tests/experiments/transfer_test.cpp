@@ -1,6 +1,6 @@
 // The transfer experiment (transfer.hpp) on the transfer spec's quick slice: warm runs use the
-// library of the earlier instances only, the proposal is trial 1, the library file holds every
-// cold success, and the rows are the same for 1 and 2 threads.
+// library of the earlier instances only (every method's solutions of them), the proposal is trial
+// 1, the library file holds every cold success, and the rows are the same for 1 and 2 threads.
 #include "imitate/experiments/transfer.hpp"
 
 #include <gtest/gtest.h>
@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "imitate/experiments/solution_library.hpp"
@@ -49,7 +50,7 @@ TEST(Transfer, WarmRunsUseEarlierInstancesAndAreTheSameForAnyJobs) {
   EXPECT_EQ(text(da / "library.jsonl"), text(db / "library.jsonl"));
   const SolutionLibrary lib = SolutionLibrary::load((da / "library.jsonl").string());
   // 4 instances x 2 methods cold; warm rows only where an earlier instance was solved, with a
-  // library of the earlier cold successes of the same method.
+  // library of every method's earlier cold successes.
   int cold = 0;
   std::map<std::pair<std::string, int>, bool> solved;
   for (const auto& r : a.rows)
@@ -64,9 +65,10 @@ TEST(Transfer, WarmRunsUseEarlierInstancesAndAreTheSameForAnyJobs) {
   EXPECT_EQ(static_cast<long>(lib.entries().size()), stored);
   for (const auto& r : a.rows) {
     if (r.mode == "cold") continue;
-    int earlier = 0;
-    for (int j = 1; j < r.index; ++j) earlier += solved[{r.method, j}];
-    EXPECT_EQ(r.library_size, earlier) << r.instance << " " << r.method;
+    std::set<int> earlier;
+    for (const auto& [k, ok] : solved)
+      if (ok && k.second < r.index) earlier.insert(k.second);
+    EXPECT_EQ(r.library_size, static_cast<int>(earlier.size())) << r.instance << " " << r.method;
     EXPECT_GE(r.trials, 1);
     if (r.proposal_success) {
       EXPECT_EQ(r.trials, 1);

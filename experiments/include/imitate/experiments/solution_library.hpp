@@ -16,7 +16,8 @@
 //
 // Proposals for features x (same family and arm, same layout), each feature scaled by its
 // standard deviation over the stored entries (1 where that is zero):
-//  - nearest:    the means of the entry nearest to x;
+//  - nearest:    the means of the entry nearest to x (among equally near ones, e.g. one instance
+//                solved by several methods: a verified one, then the fewest trials);
 //  - regression: Gaussian-process regression (the posterior mean, squared-exponential kernel,
 //                length scale the median pairwise distance of the stored features, a 1e-9
 //                relative nugget) over [features -> means] around the entries' mean; it

@@ -3,10 +3,12 @@
 // learned by each method
 //   - cold: from the demonstrated means, as everywhere else;
 //   - warm: from a proposal (nearest and regression, solution_library.hpp) made from the library
-//     of the cold solutions of the instances before it (the same method's, same family and arm),
-//     with the same seed as its cold run (WarmStartMethod: the proposal is trial 1).
+//     of the cold solutions of the instances before it (every method's: what worked last time,
+//     whoever found it; same family and arm), with the same seed as its cold run
+//     (WarmStartMethod: the proposal is trial 1).
 // Instance 1 has an empty library and is run cold only. The summary counts instances whose
-// library held at least `min_library` solutions (the issue's "at least 10 previously solved").
+// library held solutions of at least `min_library` earlier instances (the issue's "at least 10
+// previously solved instances").
 //
 // Output under DIR: instances/ (the suite's), transfer.jsonl (one line per run: family, arm,
 // instance, index, method, mode, library size, success, trials, proposal success, seed),
@@ -25,14 +27,14 @@ namespace imitate {
 struct TransferOptions {
   std::string out_dir;
   int jobs = 0;          ///< threads; 0: the number of cores
-  int min_library = 10;  ///< the summary's instances have at least this many earlier solutions
+  int min_library = 10;  ///< the summary's instances have this many earlier solved instances
   bool progress = true;
 };
 
 struct TransferRow {
   std::string family, arm, instance, method, mode;  ///< mode: cold, nearest, regression
   int index = 0;                                    ///< 1-based within family and arm
-  int library_size = 0;  ///< earlier solutions the proposal came from (0 for cold)
+  int library_size = 0;  ///< earlier instances solved (by any method) in the library; 0 for cold
   bool success = false;
   long trials = 0;                ///< to the first success, or all spent
   bool proposal_success = false;  ///< warm: the proposal alone succeeded (zero learning)
