@@ -141,6 +141,7 @@ void registerExperimentCommands(CLI::App& app) {
       std::string config, out;
       bool quick = false;
       int jobs = 0, min_library = 10;
+      bool same_method = false;
     };
     auto a = std::make_shared<TransferArgs>();
     CLI::App* suite = app.get_subcommand("suite");
@@ -160,10 +161,14 @@ void registerExperimentCommands(CLI::App& app) {
                     "The summary's instances have at least this many earlier solutions")
         ->capture_default_str()
         ->transform(inRange<int>(OptionRange::closed(0, 100000)));
+    sub->add_flag("--same-method-library", a->same_method,
+                  "A method's warm runs use only its own earlier solutions (default: every "
+                  "method's)");
     addCommand(app, sub, [a]() {
       ExperimentSpec spec = loadExperimentSpec(a->config);
       if (a->quick) spec.makeQuick();
       TransferOptions o;
+      o.same_method_library = a->same_method;
       o.out_dir = a->out;
       o.jobs = a->jobs;
       o.min_library = a->min_library;

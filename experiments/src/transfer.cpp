@@ -174,6 +174,7 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
         // Every method's solution of an earlier instance: what worked last time, whoever found
         // it (a method's own library is the subset of its entries).
         for (int mm = 0; mm < M; ++mm) {
+          if (o.same_method_library && mm != m) continue;
           const int em = entry_of[static_cast<size_t>(mm * N + j - 1)];
           if (em >= 0) before.add(all.entries()[static_cast<size_t>(em)]);
         }

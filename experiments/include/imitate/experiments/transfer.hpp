@@ -29,6 +29,8 @@ struct TransferOptions {
   int jobs = 0;          ///< threads; 0: the number of cores
   int min_library = 10;  ///< the summary's instances have this many earlier solved instances
   bool progress = true;
+  /// The library of a method's warm runs holds only that method's own earlier solutions.
+  bool same_method_library = false;
 };
 
 struct TransferRow {
