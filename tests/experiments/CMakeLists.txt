@@ -32,4 +32,5 @@ imitate_add_test(experiments_solution_library_test SOURCES solution_library_test
   LIBS imitate::experiments)
 imitate_add_test(experiments_warm_start_test SOURCES warm_start_test.cpp
   LIBS imitate::experiments imitate_test_support)
-imitate_add_test(experiments_transfer_test SOURCES transfer_test.cpp LIBS imitate::experiments)
+imitate_add_test(experiments_transfer_test SOURCES transfer_test.cpp
+  LIBS imitate::experiments nlohmann_json::nlohmann_json)

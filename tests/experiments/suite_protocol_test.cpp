@@ -94,7 +94,11 @@ TEST(StandardSuite, QuickRunsInUnderAMinuteAndIsTheSameForAnyJobsAndResumes) {
   const RunOutcome out = run(spec, a, 2);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+#ifndef IMITATE_SANITIZED  // the promise is for the release build; ASan runs it 3-5x slower
   EXPECT_LT(seconds, 60.0) << "the quick suite must run in under a minute";
+#else
+  (void)seconds;
+#endif
   ASSERT_FALSE(out.interrupted);
   const auto ra = records(a);
   // Every family and arm, one instance each, every quick method.

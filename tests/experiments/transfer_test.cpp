@@ -11,6 +11,9 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
+#include "imitate/experiments/runner.hpp"
 #include "imitate/experiments/solution_library.hpp"
 
 namespace imitate {
@@ -75,6 +78,45 @@ TEST(Transfer, WarmRunsUseEarlierInstancesAndAreTheSameForAnyJobs) {
     }
   }
   EXPECT_TRUE(fs::exists(da / "transfer.md"));
+
+  // The spec's warm_start: the same instances warm-started from this library: an instance whose
+  // own verified solution is stored is solved by the proposal, in one trial.
+  const fs::path dc =
+      fs::temp_directory_path() / ("imitate_transfer_c_" + std::to_string(::getpid()));
+  fs::remove_all(dc);
+  fs::create_directories(dc);
+  std::string yaml = text(IMITATE_SOURCE_DIR "/experiments/suites/transfer.yaml");
+  const std::string fam = "families: [plate, shelf]";
+  yaml.replace(yaml.find(fam), fam.size(),
+               "families: [" IMITATE_SOURCE_DIR
+               "/experiments/suites/families/plate.yaml, " IMITATE_SOURCE_DIR
+               "/experiments/suites/families/shelf.yaml]");
+  yaml += "warm_start: {library: " + (da / "library.jsonl").string() + ", proposal: nearest}\n";
+  std::ofstream(dc / "spec.yaml") << yaml;
+  ExperimentSpec warm = loadExperimentSpec((dc / "spec.yaml").string());
+  warm.makeQuick();
+  RunnerOptions ro;
+  ro.out_dir = (dc / "out").string();
+  ro.jobs = 2;
+  ro.progress = false;
+  runExperiment(warm, ro);
+  std::map<std::string, bool> verified;  // instance -> a verified entry is stored
+  for (const auto& e : lib.entries()) verified[e.instance] = verified[e.instance] || e.verified;
+  std::ifstream in(dc / "out" / "results.jsonl");
+  std::string line;
+  int checked = 0;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    if (j.value("type", "") != "cell") continue;
+    EXPECT_EQ(j["properties"]["warm_start"], 1.0);
+    if (verified[j["instance"].get<std::string>()]) {
+      EXPECT_EQ(j["trials"], 1) << j["key"];
+      EXPECT_TRUE(j["success"].get<bool>()) << j["key"];
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
+  fs::remove_all(dc);
   fs::remove_all(da);
   fs::remove_all(db);
 }
