@@ -3,6 +3,7 @@
 #include <deque>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <mutex>
 #include <thread>
 
@@ -63,69 +64,108 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
 
 // Reads stdin line by line, evaluates with `jobs` workers and writes the answers in input
 // order, each as soon as it and all before it are done (so an ask/tell loop over a pipe works).
+// The work moves in batches: a worker takes every queued line up to kBatch at once, the reader
+// wakes a worker only when one waits, and the writer writes each run of consecutive finished
+// answers with one write and one flush; so the locks and the system calls do not grow with the
+// lines when input comes faster than one line at a time.
 void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_dir) {
   if (jobs <= 1) {
     auto ws = p.makeWorkspace();
-    std::string line;
+    std::string line, out;
     long seq = 0;
     while (std::getline(std::cin, line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       ++seq;
-      std::cout << answerText(evaluateLine(p, *ws, line, seq, trajectory_dir)) << '\n'
-                << std::flush;
+      out = answerText(evaluateLine(p, *ws, line, seq, trajectory_dir));
+      out += '\n';
+      // Flush only when no further input is already buffered: a pipe read ahead gives whole
+      // runs of lines one write, and an ask/tell partner still gets each answer at once.
+      std::cout << out;
+      if (std::cin.rdbuf()->in_avail() <= 0) std::cout << std::flush;
     }
+    std::cout << std::flush;
     return;
   }
+  constexpr size_t kBatch = 64;
   std::mutex mu;
   std::condition_variable cv_work, cv_done;
   std::deque<Job> queue;
   std::map<long, std::string> done;
   bool eof = false;
+  int idle = 0;               // workers waiting for work
+  bool writer_waits = false;  // the writer waits for next_out
   long next_out = 1;
+  long total = -1;  // number of jobs, known at end of input
   std::vector<std::thread> workers;
   for (int w = 0; w < jobs; ++w) {
     workers.emplace_back([&]() {
       auto ws = p.makeWorkspace();
+      std::vector<Job> batch;
+      std::vector<std::pair<long, std::string>> answers;
       for (;;) {
-        Job job;
+        batch.clear();
         {
           std::unique_lock<std::mutex> lock(mu);
+          ++idle;
           cv_work.wait(lock, [&] { return !queue.empty() || eof; });
+          --idle;
           if (queue.empty()) return;
-          job = std::move(queue.front());
-          queue.pop_front();
+          // A fair share of what is queued, so both workers get lines from a short queue.
+          const size_t take =
+              std::min(kBatch, std::max<size_t>(1, queue.size() / static_cast<size_t>(jobs)));
+          for (size_t i = 0; i < take; ++i) {
+            batch.push_back(std::move(queue.front()));
+            queue.pop_front();
+          }
         }
-        std::string answer = answerText(evaluateLine(p, *ws, job.line, job.seq, trajectory_dir));
+        answers.clear();
+        for (const Job& job : batch)
+          answers.emplace_back(job.seq,
+                               answerText(evaluateLine(p, *ws, job.line, job.seq, trajectory_dir)));
+        bool wake = false;
         {
           std::lock_guard<std::mutex> lock(mu);
-          done[job.seq] = std::move(answer);
+          for (auto& [seq, text] : answers) {
+            wake = wake || seq == next_out;
+            done[seq] = std::move(text);
+          }
+          wake = wake && writer_waits;
         }
-        cv_done.notify_all();
+        if (wake) cv_done.notify_one();
       }
     });
   }
-  long total = -1;  // number of jobs, known at end of input
   std::thread writer([&]() {
+    std::string chunk;
     std::unique_lock<std::mutex> lock(mu);
     for (;;) {
+      writer_waits = true;
       cv_done.wait(lock, [&] { return done.count(next_out) || (total >= 0 && next_out > total); });
-      while (done.count(next_out)) {
-        std::cout << done[next_out] << '\n' << std::flush;
-        done.erase(next_out);
-        ++next_out;
+      writer_waits = false;
+      chunk.clear();
+      for (auto it = done.find(next_out); it != done.end() && it->first == next_out;
+           it = done.erase(it), ++next_out) {
+        chunk += it->second;
+        chunk += '\n';
       }
-      if (total >= 0 && next_out > total) return;
+      const bool finished = total >= 0 && next_out > total;
+      lock.unlock();
+      std::cout << chunk << std::flush;
+      lock.lock();
+      if (finished) return;
     }
   });
   std::string line;
   long seq = 0;
   while (std::getline(std::cin, line)) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    bool wake;
     {
       std::lock_guard<std::mutex> lock(mu);
       queue.push_back({++seq, line});
+      wake = idle > 0;
     }
-    cv_work.notify_one();
+    if (wake) cv_work.notify_one();
   }
   {
     std::lock_guard<std::mutex> lock(mu);
