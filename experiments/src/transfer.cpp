@@ -290,7 +290,9 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
            std::map<std::string, TransferSummaryRow>>
       by;
   for (const auto& t : out.summary) by[{t.family, t.arm, t.method}][t.mode] = t;
-  for (const auto& [k, modes] : by) {
+  for (const auto& kv : by) {
+    const auto& k = kv.first;
+    const auto& modes = kv.second;  // a named reference: C++17 lambdas cannot capture bindings
     auto cell = [&](const std::string& mode, bool proposal) {
       const auto it = modes.find(mode);
       if (it == modes.end()) return std::string("–");
@@ -325,7 +327,9 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
   for (const auto& [k, per] : curve) {
     md << "### " << std::get<0>(k) << ", " << std::get<1>(k) << ", `" << std::get<2>(k)
        << "`\n\n| instance | library size | cold | nearest | regression |\n|---|---|---|---|---|\n";
-    for (const auto& [index, modes] : per) {
+    for (const auto& ip : per) {
+      const int index = ip.first;
+      const auto& modes = ip.second;
       auto v = [&](const char* m) {
         const auto it = modes.find(m);
         return it == modes.end() ? std::string("–") : std::to_string(it->second->trials);
