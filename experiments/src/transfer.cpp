@@ -20,6 +20,7 @@
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/solution_library.hpp"
 #include "imitate/experiments/warm_start.hpp"
+#include "report/gnuplot.hpp"
 #include "runner_internal.hpp"
 
 namespace imitate {
@@ -339,6 +340,59 @@ TransferOutcome runTransfer(ExperimentSpec spec, const TransferOptions& o) {
          << v("cold") << " | " << v("nearest") << " | " << v("regression") << " |\n";
     }
     md << "\n";
+  }
+  // Figures: per family and arm, the trials of each instance against its library size, cold and
+  // warm, one colour per method (DIR/figures/transfer_<family>_<arm>.png).
+  {
+    const bool gnuplot = report::gnuplotAvailable();
+    const report::FigureMaker fm(o.out_dir, gnuplot);
+    std::map<std::pair<std::string, std::string>, std::vector<const TransferRow*>> fa;
+    for (const auto& r : out.rows) fa[{r.family, r.arm}].push_back(&r);
+    md << "## Figures\n\n";
+    const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
+    for (const auto& kv : fa) {
+      const std::string name = "transfer_" + kv.first.first + "_" + kv.first.second;
+      std::ostringstream d, plot;
+      int block = 0;
+      for (int m = 0; m < M; ++m) {
+        const std::string& method = spec.methods[static_cast<size_t>(m)].name;
+        for (const char* mode : {"cold", "nearest", "regression"}) {
+          d << "# " << method << " " << mode << "\n";
+          int rows = 0;
+          for (const TransferRow* r : kv.second) {
+            if (r->method != method || r->mode != mode) continue;
+            // Cold rows sit at their instance's library size, read from its warm row.
+            const auto l = library_at.find({r->family, r->arm, r->method, r->index});
+            const int lib = r->mode == std::string("cold") ? (l == library_at.end() ? 0 : l->second)
+                                                           : r->library_size;
+            d << lib << ' ' << r->trials << '\n';
+            ++rows;
+          }
+          d << "\n\n";
+          if (rows)
+            plot << (block ? ", \\\n     " : "") << "'" << name << ".dat' index " << block
+                 << " u 1:2 w lp lw 1.5 pt " << (mode == std::string("cold") ? 6 : 7) << " dt "
+                 << (mode == std::string("cold")      ? 1
+                     : mode == std::string("nearest") ? 2
+                                                      : 3)
+                 << " lc rgb '" << colours[m % 4] << "' title '" << method << " " << mode << "'";
+          ++block;
+        }
+      }
+      fm.writeFile(name + ".dat", d.str());
+      std::ostringstream g;
+      g << fm.preamble(name, 1000, 560) << "set title 'Transfer, " << kv.first.first << " / "
+        << kv.first.second << ": trials against the library size (failures at " << cap
+        << ")'\nset xlabel 'earlier instances solved (library size)'\n"
+        << "set ylabel 'trials to success (log scale)'\nset logscale y\nset yrange [0.7:"
+        << static_cast<double>(cap) * 1.6 << "]\nset grid\nset key outside right top\nplot "
+        << plot.str() << "\n";
+      if (fm.render(name, g.str()))
+        md << "![" << name << "](figures/" << name << ".png)\n\n";
+      else
+        md << "- `figures/" << name << ".gp`" << (gnuplot ? ": gnuplot failed" : " (no gnuplot)")
+           << "\n\n";
+    }
   }
   std::ofstream(dir / "transfer.md") << md.str();
   return out;
