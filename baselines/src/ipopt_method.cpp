@@ -157,11 +157,23 @@ using Ipopt::Number;
 
 constexpr Number kIpoptInf = 1e19;  // Ipopt's default nlp_{lower,upper}_bound_inf
 
-// MUMPS (the linear solver) is not thread-safe: one Ipopt solve at a time per process.
+// MUMPS (the linear solver) is not thread-safe: at most one thread runs Ipopt's code (and so
+// MUMPS) at any time in the process. A solve holds the lock, and its callbacks release it while
+// they evaluate (IpoptUnlocked), so rollouts of solves on different threads run in parallel; the
+// solves' numbers do not depend on that (each instance's state is its own).
 std::mutex& ipoptMutex() {
   static std::mutex m;
   return m;
 }
+
+// Releases the Ipopt lock for a callback's scope and takes it back on leaving (the callback runs
+// on the thread that holds it, inside OptimizeTNLP).
+struct IpoptUnlocked {
+  IpoptUnlocked() { ipoptMutex().unlock(); }
+  ~IpoptUnlocked() { ipoptMutex().lock(); }
+  IpoptUnlocked(const IpoptUnlocked&) = delete;
+  IpoptUnlocked& operator=(const IpoptUnlocked&) = delete;
+};
 
 /// The TNLP: ghost evaluations with caching and forward differences, the budget, and the trial
 /// check of every iterate.
@@ -319,6 +331,9 @@ class GhostNlp : public Ipopt::TNLP {
   template <class F>
   bool guarded(F&& f) {
     if (error_) return false;
+    // The rollouts run outside the Ipopt lock: only Ipopt's own code (MUMPS among it) is
+    // serialised, so solves on other threads factorise while this one evaluates.
+    const IpoptUnlocked unlocked;
     try {
       return f();
     } catch (...) {
