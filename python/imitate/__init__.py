@@ -30,6 +30,7 @@ from ._imitate import (  # noqa: F401
     Problem,
     Rollout,
     Scene,
+    SolutionLibrary,
     Summary,
     gmr,
     learn,
@@ -43,8 +44,8 @@ from ._imitate import (  # noqa: F401
 __all__ = [
     "__version__", "Arm", "Demonstrations", "Model", "Problem", "Rollout", "Scene", "Summary",
     "check", "gmr", "learn", "load_results", "methods", "problem_option_names", "read_demos",
-    "run_experiment", "scene_from_dict", "solve", "synthetic_demos", "write_demos",
-    "write_report",
+    "run_experiment", "run_transfer", "scene_from_dict", "solve", "SolutionLibrary",
+    "synthetic_demos", "write_demos", "write_report",
 ]
 
 
@@ -111,6 +112,18 @@ def run_experiment(spec=None, out=None, jobs=0, resume=False, quick=False, repor
         raise ValueError("jobs: expected an integer in [0, 1024], got %d" % jobs)
     return _imitate._run_experiment(path, text, base, _os.fspath(out), jobs, bool(resume),
                                     bool(quick), bool(report), bool(progress))
+
+
+def run_transfer(spec, out, jobs=0, quick=False, min_library=10, same_method_library=False):
+    """Reuse when the obstacle moves (`imitate suite transfer`): each instance of the suite
+    spec's families learned cold and warm-started from the solutions of the instances before it.
+    Writes out/transfer.md, transfer.jsonl, transfer.csv and library.jsonl (SolutionLibrary.load
+    reads it); returns a dict with the rows (one per run), the wall time and those paths."""
+    jobs = _operator.index(jobs)
+    if not 0 <= jobs <= 1024:
+        raise ValueError("jobs: expected an integer in [0, 1024], got %d" % jobs)
+    return _imitate._run_transfer(_os.fspath(spec), _os.fspath(out), jobs, bool(quick),
+                                  _operator.index(min_library), bool(same_method_library))
 
 
 def load_results(dir, with_header=False):

@@ -10,6 +10,8 @@
 #include "imitate/experiments/report.hpp"
 #include "imitate/experiments/results_reader.hpp"
 #include "imitate/experiments/runner.hpp"
+#include "imitate/experiments/solution_library.hpp"
+#include "imitate/experiments/transfer.hpp"
 #include "interruptible.hpp"
 
 namespace imitate::py_bind {
@@ -72,6 +74,121 @@ void bindExperiments(py::module_& m) {
         return py::make_tuple(s.header, records, s.droppedLines());
       },
       py::arg("dir"));
+
+  py::class_<SolutionLibrary>(m, "SolutionLibrary",
+                              "Adapted solutions keyed by their instance's features, and "
+                              "warm-start proposals from them (solution_library.hpp).")
+      .def(py::init<>())
+      .def_static(
+          "load",
+          [](const std::filesystem::path& path) { return SolutionLibrary::load(path.string()); },
+          py::arg("path"), "Reads a library (JSON lines imitate-solution/1).")
+      .def(
+          "save",
+          [](const SolutionLibrary& l, const std::filesystem::path& p) { l.save(p.string()); },
+          py::arg("path"))
+      .def(
+          "add",
+          [](SolutionLibrary& l, const std::string& family, const std::string& arm,
+             py::handle features, py::handle means, const std::string& instance,
+             const std::string& method, py::handle start, long trials, bool verified) {
+            StoredSolution s;
+            s.family = family;
+            s.arm = arm;
+            s.instance = instance;
+            s.method = method;
+            const Eigen::VectorXd f = toVector(features, "features");
+            const Eigen::VectorXd m = toVector(means, "means");
+            s.features.assign(f.data(), f.data() + f.size());
+            s.means.assign(m.data(), m.data() + m.size());
+            if (!start.is_none()) {
+              const Eigen::VectorXd q = toVector(start, "start");
+              s.start.assign(q.data(), q.data() + q.size());
+            }
+            s.trials = trials;
+            s.verified = verified;
+            l.add(std::move(s));
+          },
+          py::arg("family"), py::arg("arm"), py::arg("features"), py::arg("means"),
+          py::arg("instance") = "", py::arg("method") = "", py::arg("start") = py::none(),
+          py::arg("trials") = 0, py::arg("verified") = false,
+          "Stores a solution: the instance's features and the adapted means (K*n,).")
+      .def(
+          "propose",
+          [](const SolutionLibrary& l, const std::string& family, const std::string& arm,
+             py::handle features, const std::string& kind) {
+            const Eigen::VectorXd f = toVector(features, "features");
+            return fromVector(l.propose(family, arm,
+                                        std::vector<double>(f.data(), f.data() + f.size()),
+                                        parseProposalKind(kind)));
+          },
+          py::arg("family"), py::arg("arm"), py::arg("features"), py::arg("kind") = "nearest",
+          "Initial means (K*n,) for an instance with these features: 'nearest' or 'regression'.")
+      .def("count", &SolutionLibrary::count, py::arg("family"), py::arg("arm"))
+      .def("__len__", [](const SolutionLibrary& l) { return l.entries().size(); })
+      .def_property_readonly(
+          "entries",
+          [](const SolutionLibrary& l) {
+            py::list out;
+            for (const auto& e : l.entries()) {
+              py::dict d;
+              d["family"] = e.family;
+              d["arm"] = e.arm;
+              d["instance"] = e.instance;
+              d["method"] = e.method;
+              d["features"] = e.features;
+              d["start"] = e.start;
+              d["means"] = e.means;
+              d["trials"] = e.trials;
+              d["verified"] = e.verified;
+              out.append(d);
+            }
+            return out;
+          },
+          "the entries as dicts");
+
+  m.def(
+      "_run_transfer",
+      [](const std::string& spec_path, const std::string& out, int jobs, bool quick,
+         int min_library, bool same_method) {
+        requireFile(spec_path, "suite spec");
+        ExperimentSpec spec = loadExperimentSpec(spec_path);
+        if (quick) spec.makeQuick();
+        TransferOptions o;
+        o.out_dir = out;
+        o.jobs = jobs;
+        o.min_library = min_library;
+        o.same_method_library = same_method;
+        o.progress = false;
+        TransferOutcome t;
+        {
+          py::gil_scoped_release release;
+          t = runTransfer(spec, o);
+        }
+        py::list rows;
+        for (const auto& r : t.rows) {
+          py::dict d;
+          d["family"] = r.family;
+          d["arm"] = r.arm;
+          d["instance"] = r.instance;
+          d["index"] = r.index;
+          d["method"] = r.method;
+          d["mode"] = r.mode;
+          d["library_size"] = r.library_size;
+          d["success"] = r.success;
+          d["trials"] = r.trials;
+          d["proposal_success"] = r.proposal_success;
+          rows.append(d);
+        }
+        py::dict d;
+        d["rows"] = rows;
+        d["wall_time_s"] = t.wall_time_s;
+        d["report"] = (std::filesystem::path(out) / "transfer.md").string();
+        d["library"] = (std::filesystem::path(out) / "library.jsonl").string();
+        return d;
+      },
+      py::arg("spec_path"), py::arg("out"), py::arg("jobs"), py::arg("quick"),
+      py::arg("min_library"), py::arg("same_method"));
 
   m.def(
       "write_report",

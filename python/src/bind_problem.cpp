@@ -16,6 +16,7 @@
 #include "imitate/experiments/method_registry.hpp"
 #include "imitate/experiments/problem_options.hpp"
 #include "imitate/experiments/problem_setup.hpp"
+#include "imitate/experiments/warm_start.hpp"
 #include "interruptible.hpp"
 
 namespace imitate::py_bind {
@@ -480,14 +481,15 @@ void bindProblem(py::module_& m) {
   m.def(
       "solve",
       [](const PyProblem& problem, const std::string& method, long budget, std::uint64_t seed,
-         const py::object& options, long max_rollouts, double max_time, bool stop_at_success) {
+         const py::object& options, long max_rollouts, double max_time, bool stop_at_success,
+         const py::object& warm_start) {
         MethodSpec spec{method, {}};
         if (!options.is_none())
           for (const auto& [k, v] : options.cast<py::dict>()) {
             const std::string key = py::str(k).cast<std::string>();
             spec.options[key] = optionText(v, key);
           }
-        const std::shared_ptr<const Method> meth = makeMethod(spec);
+        std::shared_ptr<const Method> meth = makeMethod(spec);
         const ProblemRequirements req = meth->requirements();
         // A method that needs other problem options (the profile-only DS of nac-no-ds) gets
         // the same problem rebuilt with them.
@@ -497,6 +499,9 @@ void bindProblem(py::module_& m) {
         std::shared_ptr<const Problem> pr = problem.resolved.problem;
         if (table.toMap(setup) != table.toMap(problem.setup)) pr = build(setup).resolved.problem;
         req.check(*pr, meth->name());
+        if (!warm_start.is_none())
+          meth = std::make_shared<WarmStartMethod>(
+              meth, toVector(warm_start, "warm_start", pr->parameterCount()));
         Budget b = makeBudget(budget, max_rollouts, max_time, stop_at_success);
         std::atomic<bool> cancel{false};
         b.cancel = &cancel;
@@ -513,11 +518,13 @@ void bindProblem(py::module_& m) {
       py::arg("problem"), py::arg("method") = "nac", py::arg("budget") = Budget{}.max_trials,
       py::arg("seed") = 1, py::arg("options") = py::none(), py::arg("max_rollouts") = 0,
       py::arg("max_time") = 0.0, py::arg("stop_at_success") = true,
+      py::arg("warm_start") = py::none(),
       "Runs a method of the registry (methods()) on the problem: at most `budget` trials "
       "(max_rollouts: rollouts, 0 = budget; max_time: wall seconds, 0 = none), stopping at the "
       "first success unless stop_at_success=False. The same seed gives the same result. "
-      "options: the method's settings by name (ValueError lists the valid ones). The GIL is "
-      "released; Ctrl-C cancels.");
+      "options: the method's settings by name (ValueError lists the valid ones). warm_start: "
+      "velocity means (K*n,) to start from (e.g. a SolutionLibrary proposal): trial 1 is their "
+      "rollout, then the method runs from them. The GIL is released; Ctrl-C cancels.");
 
   m.def(
       "_time_cpp_loop",
