@@ -9,6 +9,7 @@
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/report.hpp"
 #include "imitate/experiments/runner.hpp"
+#include "imitate/experiments/solution_library.hpp"
 #include "imitate/experiments/transfer.hpp"
 
 #ifdef IMITATE_WITH_MPI
@@ -25,7 +26,7 @@ std::atomic<bool> g_stop{false};
 extern "C" void onSignal(int) { g_stop.store(true); }
 
 struct ExperimentArgs {
-  std::string config, out;
+  std::string config, out, warm_start, proposal = "nearest";
   bool quick = false, resume = false, mpi = false, no_report = false;
   int jobs = 0;
 };
@@ -49,9 +50,23 @@ void registerExperimentCommands(CLI::App& app) {
     sub->add_flag("--resume", a->resume, "Skip the cells already in DIR/results.jsonl");
     sub->add_flag("--mpi", a->mpi, "Run under mpirun: rank 0 hands out cells and writes");
     sub->add_flag("--no-report", a->no_report, "Do not write the report at the end");
+    sub->add_option("--warm-start", a->warm_start,
+                    "Suite specs: start every cell from this solution library's proposal for its "
+                    "instance (as the spec's warm_start: {library: FILE})");
+    sub->add_option("--warm-start-proposal", a->proposal, "nearest or regression")
+        ->capture_default_str();
     addCommand(app, sub, [a]() {
       ExperimentSpec spec =
           a->config.empty() ? defaultExperimentSpec() : loadExperimentSpec(a->config);
+      if (!a->warm_start.empty()) {
+        if (!spec.suite)
+          throw InputError(
+              "--warm-start needs a suite spec (proposals come from an instance's "
+              "features)");
+        (void)parseProposalKind(a->proposal);
+        spec.warm_start_library = a->warm_start;
+        spec.warm_start_proposal = a->proposal;
+      }
       if (a->quick) spec.makeQuick();
       RunnerOptions o;
       o.out_dir = a->out;
