@@ -19,15 +19,26 @@ inline double linkDisplacement(const Eigen::MatrixXd& lever, int i,
   return sum;
 }
 
-/// out[i] = sum_j M(i, j) w[j] for rows i < first_rows (all rows when first_rows < 0), two rows
-/// at a time with the accumulators in registers; the joint order of linkDisplacement, so
+/// out[i] = sum_j M(i, j) w[j] for rows i < first_rows (all rows when first_rows < 0). Eight rows
+/// at a time, in registers: for each column j, the block's eight products (a contiguous piece of
+/// the column-major matrix, in SIMD packets) are added to its eight accumulators, so every row is
+/// still summed in joint order from 0.0, as linkDisplacement does, and the results are
 /// bit-identical to a plain loop. Allocation-free.
 inline void leverSums(const Eigen::MatrixXd& m, const double* w, Eigen::Ref<Eigen::VectorXd> out,
                       Eigen::Index first_rows = -1) {
+  constexpr int kBlock = 8;
   const Eigen::Index stride = m.rows(), cols = m.cols();
   const Eigen::Index rows = first_rows >= 0 ? std::min(first_rows, stride) : stride;
   const double* data = m.data();
+  double* o = out.data();
   Eigen::Index i = 0;
+  using Block = Eigen::Array<double, kBlock, 1>;
+  for (; i + kBlock <= rows; i += kBlock) {
+    Block acc = Block::Zero();
+    for (Eigen::Index j = 0; j < cols; ++j)
+      acc += Eigen::Map<const Block, Eigen::Unaligned>(data + j * stride + i) * w[j];
+    Eigen::Map<Block, Eigen::Unaligned>(o + i) = acc;
+  }
   for (; i + 1 < rows; i += 2) {
     double a0 = 0.0, a1 = 0.0;
     for (Eigen::Index j = 0; j < cols; ++j) {
@@ -35,13 +46,13 @@ inline void leverSums(const Eigen::MatrixXd& m, const double* w, Eigen::Ref<Eige
       a0 += c[0] * w[j];
       a1 += c[1] * w[j];
     }
-    out[i] = a0;
-    out[i + 1] = a1;
+    o[i] = a0;
+    o[i + 1] = a1;
   }
   if (i < rows) {
     double a0 = 0.0;
     for (Eigen::Index j = 0; j < cols; ++j) a0 += data[j * stride + i] * w[j];
-    out[i] = a0;
+    o[i] = a0;
   }
 }
 
