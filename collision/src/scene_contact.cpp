@@ -68,6 +68,7 @@ class SceneContactWorkspace final : public ContactWorkspace {
         a_max(n),
         weights(n),
         quad(nl),
+        inv(nl),
         disp(nl),
         scratch(nl),
         e_to(nl),
@@ -103,6 +104,7 @@ class SceneContactWorkspace final : public ContactWorkspace {
   double last_s = 0.0;                           // first's term from cache_q to last_to
   Eigen::VectorXd a_to, a_from, a_max, weights;  // per joint: |to - cache_q|, |from - cache_q|
   Eigen::VectorXd quad;                          // per entry: the second-order term
+  Eigen::VectorXd inv;                           // per entry: 1 / room (normalise's scratch)
   Eigen::VectorXd disp;     // per link: largest point displacement over the whole step [m]
   Eigen::VectorXd scratch;  // per link clearances of a sweep sample
   // Per entry: the first-order posture bound from the cache posture to this step's `to` and
@@ -187,22 +189,30 @@ class Stepper {
     ws_.have_last = true;
     return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
   }
-  // The normalised one-row certificate of the fresh cache (see the workspace).
+  // The normalised one-row certificate of the fresh cache (see the workspace): over the entries
+  // up to the first without room, first[j] = max(0, max_i posture(i, j) / room_i) and likewise
+  // second from the lever arms. Column by column (the matrices are column-major), in SIMD
+  // packets; the largest of the (non-negative, finite) terms is the same in any order.
   void normalise() {
-    ws_.first.setZero();
-    ws_.second.setZero();
     ws_.room_min = kInf;
-    for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - o_.certify_margin;
+    int used = 0;
+    for (; used < ws_.nl; ++used) {
+      const double room = ws_.cache[used] - o_.certify_margin;
       ws_.room_min = std::min(ws_.room_min, room);
       if (!(room > 0.0)) break;
-      const double inv = 1.0 / room;
-      for (int j = 0; j < ws_.n; ++j) {
-        ws_.first[j] = std::max(ws_.first[j], ws_.posture(i, j) * inv);
-        ws_.second[j] = std::max(ws_.second[j], lever_(i, j) * inv);
-      }
+      ws_.inv[used] = 1.0 / room;
     }
     ws_.normalised = ws_.nl > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
+    if (used == 0) {
+      ws_.first.setZero();
+      ws_.second.setZero();
+      return;
+    }
+    const auto inv = ws_.inv.head(used).array();
+    for (int j = 0; j < ws_.n; ++j) {
+      ws_.first[j] = std::max(0.0, (ws_.posture.col(j).head(used).array() * inv).maxCoeff());
+      ws_.second[j] = std::max(0.0, (lever_.col(j).head(used).array() * inv).maxCoeff());
+    }
   }
 
   // Links closer than this get exact values at a refresh. Above twice the certificate margin,
