@@ -87,6 +87,9 @@ struct CollisionWorld::Impl {
   std::vector<SelfPair> self;
   std::vector<Obs> obs;
   std::vector<DepthMethod> depth;  // links x obstacles, row-major
+  // Per joint j (column-major, self pairs x joints): the link whose lever a self pair's row
+  // takes for joint j (the one of the pair that j moves alone), -1 for none (the entry is 0).
+  std::vector<int> self_lever;
 
   Impl(ArmModel a, ArmGeometry g, std::vector<Obstacle> o, const CollisionWorldOptions& opt)
       : arm(std::move(a)), geometry(std::move(g)), obstacles(std::move(o)), options(opt) {}
@@ -260,14 +263,15 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
   // axis preserves distances in every frame, so the world-frame lever bounds it in the other
   // link's frame too). For the Panda this drops the shoulder joints, whose levers are the arm's
   // whole reach, from most pairs' rows.
+  impl->self_lever.assign(static_cast<size_t>(np) * n, -1);
   for (int p = 0; p < np; ++p) {
     const int f = impl->self[p].first, s = impl->self[p].second;
     const int bf = impl->links[f].body, bs = impl->links[s].body;
     for (int j = 0; j < n; ++j) {
       const bool moves_f = j <= bf, moves_s = j <= bs;
-      impl->lever(nl + p, j) = moves_f == moves_s ? 0.0
-                               : moves_s          ? impl->lever(s, j)
-                                                  : impl->lever(f, j);
+      const int k = moves_f == moves_s ? -1 : moves_s ? s : f;
+      impl->self_lever[static_cast<size_t>(j) * np + p] = k;
+      impl->lever(nl + p, j) = k < 0 ? 0.0 : impl->lever(k, j);
     }
   }
 
@@ -757,13 +761,10 @@ void CollisionWorld::postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q,
     }
   }
   const int np = nc - nl;
-  for (int p = 0; p < np; ++p) {
-    const int f = impl_->self[p].first, s = impl_->self[p].second;
-    const int bf = impl_->links[f].body, bs = impl_->links[s].body;
-    for (int j = 0; j < n; ++j) {
-      const bool moves_f = j <= bf, moves_s = j <= bs;
-      out(nl + p, j) = moves_f == moves_s ? 0.0 : moves_s ? out(s, j) : out(f, j);
-    }
+  const int* src = impl_->self_lever.data();
+  for (int j = 0; j < n; ++j, src += np) {
+    double* col = &out(0, j);
+    for (int p = 0; p < np; ++p) col[nl + p] = src[p] < 0 ? 0.0 : col[src[p]];
   }
 }
 
