@@ -87,9 +87,12 @@ struct CollisionWorld::Impl {
   std::vector<SelfPair> self;
   std::vector<Obs> obs;
   std::vector<DepthMethod> depth;  // links x obstacles, row-major
-  // Per joint j (column-major, self pairs x joints): the link whose lever a self pair's row
-  // takes for joint j (the one of the pair that j moves alone), -1 for none (the entry is 0).
-  std::vector<int> self_lever;
+  // A self pair's lever row (see the constructor): the lever of `link` for the joints
+  // j0 <= j < j1, the ones that move it and not the pair's other link; 0 elsewhere.
+  struct SelfRow {
+    int link = 0, j0 = 0, j1 = 0;
+  };
+  std::vector<SelfRow> self_rows;
 
   Impl(ArmModel a, ArmGeometry g, std::vector<Obstacle> o, const CollisionWorldOptions& opt)
       : arm(std::move(a)), geometry(std::move(g)), obstacles(std::move(o)), options(opt) {}
@@ -263,15 +266,20 @@ CollisionWorld::CollisionWorld(ArmModel arm, ArmGeometry geometry, std::vector<O
   // axis preserves distances in every frame, so the world-frame lever bounds it in the other
   // link's frame too). For the Panda this drops the shoulder joints, whose levers are the arm's
   // whole reach, from most pairs' rows.
-  impl->self_lever.assign(static_cast<size_t>(np) * n, -1);
+  // (So a pair's row is its more distal link's, for the joints past the other link's body.)
   for (int p = 0; p < np; ++p) {
     const int f = impl->self[p].first, s = impl->self[p].second;
     const int bf = impl->links[f].body, bs = impl->links[s].body;
+    Impl::SelfRow row;
+    row.link = bs > bf ? s : f;
+    row.j0 = std::min(std::min(bf, bs) + 1, n);
+    row.j1 = std::min(std::max(bf, bs) + 1, n);
+    impl->self_rows.push_back(row);
     for (int j = 0; j < n; ++j) {
       const bool moves_f = j <= bf, moves_s = j <= bs;
-      const int k = moves_f == moves_s ? -1 : moves_s ? s : f;
-      impl->self_lever[static_cast<size_t>(j) * np + p] = k;
-      impl->lever(nl + p, j) = k < 0 ? 0.0 : impl->lever(k, j);
+      impl->lever(nl + p, j) = moves_f == moves_s ? 0.0
+                               : moves_s          ? impl->lever(s, j)
+                                                  : impl->lever(f, j);
     }
   }
 
@@ -740,31 +748,38 @@ void CollisionWorld::postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q,
   constexpr int kMaxJoints = 32;
   checkArgument(n <= kMaxJoints, "CollisionWorld::postureLevers: at most 32 joints");
   Eigen::Vector3d origin[kMaxJoints], axis[kMaxJoints];
+  bool prismatic[kMaxJoints];
   for (int j = 0; j < n; ++j) {
+    const JointSpec& joint = impl_->arm.joints()[j];
     origin[j] = w.arm.frames[j].translation();
-    axis[j] = w.arm.frames[j].linear() * impl_->arm.joints()[j].axis;
+    axis[j] = w.arm.frames[j].linear() * joint.axis;
+    prismatic[j] = joint.type == JointType::kPrismatic;
   }
-  out.topRows(nl).setZero();
+  out.setZero();
+  double* data = out.data();
+  const Eigen::Index stride = out.outerStride();
   for (int i = 0; i < nl; ++i) {
     const Impl::Link& l = impl_->links[i];
     const double extra = l.general ? l.radius : 0.0;
-    for (int j = 0; j <= l.body && j < n; ++j) {
-      if (impl_->arm.joints()[j].type == JointType::kPrismatic) {
-        out(i, j) = 1.0;
+    const Eigen::Vector3d& a = w.a[i];
+    const Eigen::Vector3d& b = w.b[i];
+    const int last = std::min(l.body, n - 1);
+    for (int j = 0; j <= last; ++j) {
+      double& entry = data[j * stride + i];
+      if (prismatic[j]) {
+        entry = 1.0;
         continue;
       }
       // The distance from a line is convex along a segment: the core's largest is at an end.
-      const Eigen::Vector3d da = w.a[i] - origin[j], db = w.b[i] - origin[j];
+      const Eigen::Vector3d da = a - origin[j], db = b - origin[j];
       const double pa = da.dot(axis[j]), pb = db.dot(axis[j]);
       const double r2 = std::max(da.squaredNorm() - pa * pa, db.squaredNorm() - pb * pb);
-      out(i, j) = std::sqrt(std::max(r2, 0.0)) + extra;
+      entry = std::sqrt(std::max(r2, 0.0)) + extra;
     }
   }
-  const int np = nc - nl;
-  const int* src = impl_->self_lever.data();
-  for (int j = 0; j < n; ++j, src += np) {
-    double* col = &out(0, j);
-    for (int p = 0; p < np; ++p) col[nl + p] = src[p] < 0 ? 0.0 : col[src[p]];
+  for (int p = 0; p < nc - nl; ++p) {
+    const Impl::SelfRow& row = impl_->self_rows[p];
+    for (int j = row.j0; j < row.j1; ++j) data[j * stride + nl + p] = data[j * stride + row.link];
   }
 }
 
