@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <typeinfo>
 
 #include "imitate/core/error.hpp"
@@ -78,7 +79,12 @@ class SceneContactWorkspace final : public ContactWorkspace {
         cache_q(n),
         cache(nl),
         rest_q(n),
-        end_q(n) {
+        end_q(n),
+        full_q(n),
+        full_cache(nl),
+        full_posture(nl, n),
+        full_first(n),
+        full_second(n) {
     cache_q.setZero();
     cache.setConstant(-kInf);
     posture.setZero();
@@ -124,6 +130,16 @@ class SceneContactWorkspace final : public ContactWorkspace {
   // The last step ended at end_q, which is known to be free.
   bool end_free = false;
   Eigen::VectorXd end_q;
+  // The last full refresh (SceneContactModel::clearance: every entry exact) at full_q, with the
+  // query switches and margin it was made with. Its cache, posture lever arms and normalised
+  // certificate are functions of the posture alone, so a rollout's clearance at the same start
+  // restores them instead of recomputing: the same values, without the queries.
+  bool full_valid = false;
+  bool full_cull = false, full_closed_form = false, full_normalised = false;
+  double full_margin = 0.0, full_room_min = 0.0;
+  Eigen::VectorXd full_q, full_cache;
+  Eigen::MatrixXd full_posture;
+  Eigen::VectorXd full_first, full_second;
   ContactCounters counters;
 };
 
@@ -131,6 +147,12 @@ bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) 
   for (int j = 0; j < a.size(); ++j)
     if (a[j] != b[j]) return false;
   return true;
+}
+
+// Bit for bit (a -0.0 is not a 0.0): the posture a kept full refresh was made at.
+bool identical(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
 }
 
 }  // namespace
@@ -167,15 +189,21 @@ class Stepper {
   // Refreshes the cache at q: exact per-link clearances below the horizon. The old cache,
   // moved by the lever bound, is a valid lower bound at q: links it keeps above the horizon
   // are not queried again. Returns the minimum.
-  double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth) {
+  // `first_order`, when given, is the posture bound's first-order term from the cache posture to
+  // q (posture * |q - cache_q|), already computed by the step.
+  double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth,
+                 const Eigen::VectorXd* first_order = nullptr) {
     ++ws_.counters.refreshes;
     if (ws_.cache_valid) {
       // The old cache moved to q by the posture bound at the old cache posture.
       for (int j = 0; j < ws_.n; ++j) ws_.a_from[j] = std::abs(q[j] - ws_.cache_q[j]);
       detail::secondOrderWeights(ws_.a_from.data(), ws_.n, ws_.weights.data());
-      detail::leverSums(ws_.posture, ws_.a_from.data(), ws_.e_from);
+      if (!first_order) {
+        detail::leverSums(ws_.posture, ws_.a_from.data(), ws_.e_from);
+        first_order = &ws_.e_from;
+      }
       detail::leverSums(lever_, ws_.weights.data(), ws_.scratch);
-      ws_.cache -= ws_.e_from + ws_.scratch;
+      ws_.cache -= *first_order + ws_.scratch;
     } else {
       ws_.cache.setConstant(-kInf);
     }
@@ -189,6 +217,41 @@ class Stepper {
     ws_.have_last = true;
     return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
   }
+  // SceneContactModel::clearance: refresh(q, kInf, true), which makes every entry exact, so that
+  // the cache and all that follows from it depend on q (and the query switches and margin) alone;
+  // the last such refresh is kept and restored for the same q.
+  double fullRefresh(const Eigen::Ref<const Eigen::VectorXd>& q) {
+    if (ws_.full_valid && identical(q, ws_.full_q) && ws_.full_cull == query_.cull &&
+        ws_.full_closed_form == query_.closed_form && ws_.full_margin == o_.certify_margin) {
+      ++ws_.counters.refreshes;
+      ws_.cache = ws_.full_cache;
+      ws_.posture = ws_.full_posture;
+      ws_.first = ws_.full_first;
+      ws_.second = ws_.full_second;
+      ws_.room_min = ws_.full_room_min;
+      ws_.normalised = ws_.full_normalised;
+      ws_.cache_q = q;
+      ws_.cache_valid = true;
+      ws_.last_to = q;
+      ws_.last_s = 0.0;
+      ws_.have_last = true;
+      return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
+    }
+    const double c = refresh(q, kInf, true);
+    ws_.full_valid = true;
+    ws_.full_q = q;
+    ws_.full_cull = query_.cull;
+    ws_.full_closed_form = query_.closed_form;
+    ws_.full_margin = o_.certify_margin;
+    ws_.full_cache = ws_.cache;
+    ws_.full_posture = ws_.posture;
+    ws_.full_first = ws_.first;
+    ws_.full_second = ws_.second;
+    ws_.full_room_min = ws_.room_min;
+    ws_.full_normalised = ws_.normalised;
+    return c;
+  }
+
   // The normalised one-row certificate of the fresh cache (see the workspace): over the entries
   // up to the first without room, first[j] = max(0, max_i posture(i, j) / room_i) and likewise
   // second from the lever arms. Column by column (the matrices are column-major), in SIMD
@@ -312,6 +375,9 @@ double SceneContactModel::step(ContactWorkspace& base,
   const double margin = options_.certify_margin;
   ++ws.counters.steps;
   info = StepContact{};
+  // Set when the per-entry check below ran: e_to then holds posture * |to - cache_q|, which a
+  // refresh at `to` needs first.
+  const Eigen::VectorXd* e_to = nullptr;
 
   // (1) The cached clearance proves the whole sweep free. The posture bound (see
   // CollisionWorld::postureLevers) is first order at either end (convex along the segment, so its
@@ -346,6 +412,7 @@ double SceneContactModel::step(ContactWorkspace& base,
       detail::leverSums(ws.posture, ws.a_from.data(), ws.e_from);
       detail::leverSums(ws.posture, ws.a_to.data(), ws.e_to);
       detail::leverSums(lever, ws.weights.data(), ws.quad);
+      e_to = &ws.e_to;
       double worst = kInf;
       at_to = kInf;
       for (int i = 0; i < ws.nl; ++i) {
@@ -366,7 +433,7 @@ double SceneContactModel::step(ContactWorkspace& base,
       } else {
         detail::linkDisplacements(lever, to, from, ws.disp);
         const double bmax = ws.nl ? ws.disp.maxCoeff() : 0.0;
-        info.clearance = st.refresh(to, st.horizon(bmax), true);
+        info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
       }
       return 1.0;
     }
@@ -380,7 +447,7 @@ double SceneContactModel::step(ContactWorkspace& base,
     // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an
     // obstacle shows, as contact (penalty) and as the deepest sample's clearance (both).
     double lo = st.certifiedHead(from);
-    info.clearance = st.refresh(to, st.horizon(bmax), true);
+    info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
     ws.end_free = false;
     const bool penalty = options_.mode == ContactMode::kPenalty;
     if (info.clearance < 0.0) {
@@ -401,7 +468,7 @@ double SceneContactModel::step(ContactWorkspace& base,
   // Block.
   const bool at_rest = ws.resting && same(from, ws.rest_q);
   if (bmax <= 0.0) {  // no motion
-    info.clearance = at_rest ? ws.rest_c : st.refresh(to, st.horizon(bmax), true);
+    info.clearance = at_rest ? ws.rest_c : st.refresh(to, st.horizon(bmax), true, e_to);
     info.contact = info.clearance < 0.0;
     return 1.0;
   }
@@ -419,12 +486,12 @@ double SceneContactModel::step(ContactWorkspace& base,
   } else if (!(ws.end_free && same(from, ws.end_q)) && st.collidesAt(from, to, 0.0)) {
     // Already inside (a start in collision): let the arm move, it can only get out.
     info.contact = true;
-    info.clearance = st.refresh(to, st.horizon(bmax), true);
+    info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
     ws.end_free = ws.resting = false;
     return 1.0;
   }
   lo = std::max(lo, st.certifiedHead(from));
-  const double c_to = st.refresh(to, st.horizon(bmax), false);
+  const double c_to = st.refresh(to, st.horizon(bmax), false, e_to);
   const bool to_free = c_to > margin;
   const double tail = to_free ? st.certifiedTail() : 1.0;
   double hi = -1.0;
@@ -460,7 +527,7 @@ double SceneContactModel::clearance(ContactWorkspace& base,
   SceneContactWorkspace& ws = cast(base, world_.get());
   checkSize("SceneContactModel::clearance q", ws.n, q.size());
   Stepper st(*world_, options_, ws);
-  const double c = st.refresh(q, kInf, true);
+  const double c = st.fullRefresh(q);
   ws.resting = false;
   ws.end_free = c > 0.0;
   ws.end_q = q;
