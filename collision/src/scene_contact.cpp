@@ -80,6 +80,8 @@ class SceneContactWorkspace final : public ContactWorkspace {
         cache(nl),
         rest_q(n),
         end_q(n),
+        head_cache_q(n),
+        head_cache(nl),
         full_q(n),
         full_cache(nl),
         full_posture(nl, n),
@@ -130,6 +132,8 @@ class SceneContactWorkspace final : public ContactWorkspace {
   // The last step ended at end_q, which is known to be free.
   bool end_free = false;
   Eigen::VectorXd end_q;
+  // The cache before a block step's refresh, for the step's certified head.
+  Eigen::VectorXd head_cache_q, head_cache;
   // The last full refresh (SceneContactModel::clearance: every entry exact) at full_q, with the
   // query switches and margin it was made with. Its cache, posture lever arms and normalised
   // certificate are functions of the posture alone, so a rollout's clearance at the same start
@@ -300,13 +304,71 @@ class Stepper {
     return ws_.scratch.size() ? ws_.scratch.minCoeff() : kInf;
   }
 
+  // The per-entry form of a step's certificate: e_from = posture a_from, e_to = posture a_to and
+  // quad = lever weights (each sum in joint order from 0.0, as detail::leverSums), worst = min_i
+  // cache_i - max(e_from_i, e_to_i) - quad_i, at_to = min_i cache_i - e_to_i - quad_i. One pass in
+  // blocks of eight entries (SIMD packets); the minima are the same in any order.
+  void entryCheck(double& worst, double& at_to) const {
+    constexpr int kBlock = 8;
+    using Block = Eigen::Array<double, kBlock, 1>;
+    using In = Eigen::Map<const Block, Eigen::Unaligned>;
+    using Out = Eigen::Map<Block, Eigen::Unaligned>;
+    const int nl = ws_.nl, n = ws_.n;
+    const double* p = ws_.posture.data();
+    const double* l = lever_.data();
+    const double* af = ws_.a_from.data();
+    const double* at = ws_.a_to.data();
+    const double* w = ws_.weights.data();
+    const double* c = ws_.cache.data();
+    double* ef = ws_.e_from.data();
+    double* et = ws_.e_to.data();
+    double* qd = ws_.quad.data();
+    Block worst_b = Block::Constant(kInf), at_b = Block::Constant(kInf);
+    int i = 0;
+    for (; i + kBlock <= nl; i += kBlock) {
+      Block f = Block::Zero(), t = Block::Zero(), q = Block::Zero();
+      for (int j = 0; j < n; ++j) {
+        const In pj(p + static_cast<Eigen::Index>(j) * nl + i);
+        f += pj * af[j];
+        t += pj * at[j];
+        q += In(l + static_cast<Eigen::Index>(j) * nl + i) * w[j];
+      }
+      Out(ef + i) = f;
+      Out(et + i) = t;
+      Out(qd + i) = q;
+      const Block ci = In(c + i);
+      worst_b = worst_b.min(ci - f.max(t) - q);
+      at_b = at_b.min(ci - t - q);
+    }
+    worst = i > 0 ? worst_b.minCoeff() : kInf;
+    at_to = i > 0 ? at_b.minCoeff() : kInf;
+    for (; i < nl; ++i) {
+      double f = 0.0, t = 0.0, q = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double pj = p[static_cast<Eigen::Index>(j) * nl + i];
+        f += pj * af[j];
+        t += pj * at[j];
+        q += l[static_cast<Eigen::Index>(j) * nl + i] * w[j];
+      }
+      ef[i] = f;
+      et[i] = t;
+      qd[i] = q;
+      worst = std::min(worst, c[i] - std::max(f, t) - q);
+      at_to = std::min(at_to, c[i] - t - q);
+    }
+  }
+
   // The part [0, s] of the step that the cache proves free (starting at `from`).
   double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from) const {
-    if (!ws_.cache_valid) return 0.0;
+    return ws_.cache_valid ? certifiedHead(from, ws_.cache, ws_.cache_q) : 0.0;
+  }
+  // The same for a cache `cache` at `cache_q` (the one before a refresh).
+  double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from, const Eigen::VectorXd& cache,
+                       const Eigen::VectorXd& cache_q) const {
     double s = kInf;
-    detail::linkDisplacements(lever_, from, ws_.cache_q, ws_.e_from);
+    detail::linkDisplacements(lever_, from, cache_q, ws_.e_from);
     for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - ws_.e_from[i] - o_.certify_margin;
+      const double room = cache[i] - ws_.e_from[i] - o_.certify_margin;
       if (ws_.disp[i] > 0.0) {
         s = std::min(s, room / ws_.disp[i]);
       } else if (room <= 0.0) {
@@ -409,16 +471,9 @@ double SceneContactModel::step(ContactWorkspace& base,
       if (free) at_to = margin + (1.0 - (s_to + quad)) * ws.room_min;
     }
     if (!free) {
-      detail::leverSums(ws.posture, ws.a_from.data(), ws.e_from);
-      detail::leverSums(ws.posture, ws.a_to.data(), ws.e_to);
-      detail::leverSums(lever, ws.weights.data(), ws.quad);
-      e_to = &ws.e_to;
       double worst = kInf;
-      at_to = kInf;
-      for (int i = 0; i < ws.nl; ++i) {
-        worst = std::min(worst, ws.cache[i] - std::max(ws.e_from[i], ws.e_to[i]) - ws.quad[i]);
-        at_to = std::min(at_to, ws.cache[i] - ws.e_to[i] - ws.quad[i]);
-      }
+      st.entryCheck(worst, at_to);
+      e_to = &ws.e_to;
       free = worst > margin;
       if (free && !ws.normalised) s_to = kInf;  // no one-row form to continue with
     }
@@ -490,14 +545,24 @@ double SceneContactModel::step(ContactWorkspace& base,
     ws.end_free = ws.resting = false;
     return 1.0;
   }
-  lo = std::max(lo, st.certifiedHead(from));
+  // The head certified by the cache before the refresh, which is kept for it: only needed when
+  // a grid point lies before the tail (the first is at ds), since the sweep samples none else
+  // and the first colliding grid point does not depend on the head.
+  const bool head_cache = ws.cache_valid;
+  if (head_cache) {
+    ws.head_cache = ws.cache;
+    ws.head_cache_q = ws.cache_q;
+  }
   const double c_to = st.refresh(to, st.horizon(bmax), false, e_to);
   const bool to_free = c_to > margin;
   const double tail = to_free ? st.certifiedTail() : 1.0;
   double hi = -1.0;
-  if (!to_free || tail > lo) {
-    hi = st.sweep(from, to, bmax, tail, lo);
-    if (hi < 0.0 && !to_free) hi = 1.0;
+  if (!to_free || tail > options_.sweep_resolution / bmax) {
+    if (head_cache) lo = std::max(lo, st.certifiedHead(from, ws.head_cache, ws.head_cache_q));
+    if (!to_free || tail > lo) {
+      hi = st.sweep(from, to, bmax, tail, lo);
+      if (hi < 0.0 && !to_free) hi = 1.0;
+    }
   }
   if (hi < 0.0) {
     info.clearance = c_to;
