@@ -747,39 +747,61 @@ void CollisionWorld::postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q,
   w.prepare(q);
   constexpr int kMaxJoints = 32;
   checkArgument(n <= kMaxJoints, "CollisionWorld::postureLevers: at most 32 joints");
-  Eigen::Vector3d origin[kMaxJoints], axis[kMaxJoints];
+  // Joint origins and axes in world coordinates, one array per coordinate (padded to an even
+  // length), so that a link's entries are computed two joints at a time (SIMD packets of two).
+  // Each entry is the same arithmetic as Vector3d's: (x0 + x1) + x2 for a dot product or a
+  // squared norm.
+  alignas(16) double ox[kMaxJoints], oy[kMaxJoints], oz[kMaxJoints];
+  alignas(16) double ux[kMaxJoints], uy[kMaxJoints], uz[kMaxJoints];
+  alignas(16) double lever[kMaxJoints];
   bool prismatic[kMaxJoints];
   for (int j = 0; j < n; ++j) {
     const JointSpec& joint = impl_->arm.joints()[j];
-    origin[j] = w.arm.frames[j].translation();
-    axis[j] = w.arm.frames[j].linear() * joint.axis;
+    const Eigen::Vector3d origin = w.arm.frames[j].translation();
+    const Eigen::Vector3d axis = w.arm.frames[j].linear() * joint.axis;
+    ox[j] = origin.x();
+    oy[j] = origin.y();
+    oz[j] = origin.z();
+    ux[j] = axis.x();
+    uy[j] = axis.y();
+    uz[j] = axis.z();
     prismatic[j] = joint.type == JointType::kPrismatic;
   }
+  if (n % 2) ox[n] = oy[n] = oz[n] = ux[n] = uy[n] = uz[n] = 0.0;
   out.setZero();
   double* data = out.data();
   const Eigen::Index stride = out.outerStride();
+  using Pair = Eigen::Array2d;
+  using In = Eigen::Map<const Pair, Eigen::Aligned16>;
   for (int i = 0; i < nl; ++i) {
     const Impl::Link& l = impl_->links[i];
+    const int m = std::min(l.body, n - 1) + 1;  // the joints that move the link
     const double extra = l.general ? l.radius : 0.0;
-    const Eigen::Vector3d& a = w.a[i];
-    const Eigen::Vector3d& b = w.b[i];
-    const int last = std::min(l.body, n - 1);
-    for (int j = 0; j <= last; ++j) {
-      double& entry = data[j * stride + i];
-      if (prismatic[j]) {
-        entry = 1.0;
-        continue;
-      }
-      // The distance from a line is convex along a segment: the core's largest is at an end.
-      const Eigen::Vector3d da = a - origin[j], db = b - origin[j];
-      const double pa = da.dot(axis[j]), pb = db.dot(axis[j]);
-      const double r2 = std::max(da.squaredNorm() - pa * pa, db.squaredNorm() - pb * pb);
-      entry = std::sqrt(std::max(r2, 0.0)) + extra;
+    // The distance from a line is convex along a segment: the core's largest is at an end.
+    const Pair ax = Pair::Constant(w.a[i].x()), ay = Pair::Constant(w.a[i].y()),
+               az = Pair::Constant(w.a[i].z());
+    const Pair bx = Pair::Constant(w.b[i].x()), by = Pair::Constant(w.b[i].y()),
+               bz = Pair::Constant(w.b[i].z());
+    for (int j = 0; j < m; j += 2) {
+      const Pair jx = In(ox + j), jy = In(oy + j), jz = In(oz + j);
+      const Pair vx = In(ux + j), vy = In(uy + j), vz = In(uz + j);
+      const Pair dax = ax - jx, day = ay - jy, daz = az - jz;
+      const Pair dbx = bx - jx, dby = by - jy, dbz = bz - jz;
+      const Pair pa = (dax * vx + day * vy) + daz * vz;
+      const Pair pb = (dbx * vx + dby * vy) + dbz * vz;
+      const Pair na = (dax * dax + day * day) + daz * daz;
+      const Pair nb = (dbx * dbx + dby * dby) + dbz * dbz;
+      Eigen::Map<Pair, Eigen::Aligned16>(lever + j) =
+          (na - pa * pa).max(nb - pb * pb).max(0.0).sqrt() + extra;
     }
+    double* entry = data + i;
+    for (int j = 0; j < m; ++j, entry += stride) *entry = prismatic[j] ? 1.0 : lever[j];
   }
   for (int p = 0; p < nc - nl; ++p) {
     const Impl::SelfRow& row = impl_->self_rows[p];
-    for (int j = row.j0; j < row.j1; ++j) data[j * stride + nl + p] = data[j * stride + row.link];
+    const double* from = data + row.j0 * stride + row.link;
+    double* to = data + row.j0 * stride + nl + p;
+    for (int j = row.j0; j < row.j1; ++j, from += stride, to += stride) *to = *from;
   }
 }
 
