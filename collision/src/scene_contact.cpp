@@ -113,6 +113,11 @@ class SceneContactWorkspace final : public ContactWorkspace {
   Eigen::VectorXd a_to, a_from, a_max, weights;  // per joint: |to - cache_q|, |from - cache_q|
   Eigen::VectorXd quad;                          // per entry: the second-order term
   Eigen::VectorXd inv;                           // per entry: 1 / room (normalise's scratch)
+  // The entries of least room at the cache (or the first without room): a step whose one-row
+  // certificate fails checks them first, as the per-entry check most often fails there.
+  static constexpr int kProbes = 4;
+  int probe[kProbes] = {};
+  int probes = 0;
   Eigen::VectorXd disp;     // per link: largest point displacement over the whole step [m]
   Eigen::VectorXd scratch;  // per link clearances of a sweep sample
   // Per entry: the first-order posture bound from the cache posture to this step's `to` and
@@ -140,6 +145,8 @@ class SceneContactWorkspace final : public ContactWorkspace {
   // restores them instead of recomputing: the same values, without the queries.
   bool full_valid = false;
   bool full_cull = false, full_closed_form = false, full_normalised = false;
+  int full_probe[kProbes] = {};
+  int full_probes = 0;
   double full_margin = 0.0, full_room_min = 0.0;
   Eigen::VectorXd full_q, full_cache;
   Eigen::MatrixXd full_posture;
@@ -234,6 +241,8 @@ class Stepper {
       ws_.second = ws_.full_second;
       ws_.room_min = ws_.full_room_min;
       ws_.normalised = ws_.full_normalised;
+      std::copy(ws_.full_probe, ws_.full_probe + SceneContactWorkspace::kProbes, ws_.probe);
+      ws_.probes = ws_.full_probes;
       ws_.cache_q = q;
       ws_.cache_valid = true;
       ws_.last_to = q;
@@ -253,21 +262,43 @@ class Stepper {
     ws_.full_second = ws_.second;
     ws_.full_room_min = ws_.room_min;
     ws_.full_normalised = ws_.normalised;
+    std::copy(ws_.probe, ws_.probe + SceneContactWorkspace::kProbes, ws_.full_probe);
+    ws_.full_probes = ws_.probes;
     return c;
   }
 
   // The normalised one-row certificate of the fresh cache (see the workspace): over the entries
   // up to the first without room, first[j] = max(0, max_i posture(i, j) / room_i) and likewise
-  // second from the lever arms. Column by column (the matrices are column-major), in SIMD
-  // packets; the largest of the (non-negative, finite) terms is the same in any order.
+  // second from the lever arms. Column by column (the matrices are column-major), eight entries
+  // at a time in SIMD packets; the largest of the (non-negative, finite) terms is the same in any
+  // order.
+  // It also picks the probes: the entries of least room (or the first without room).
   void normalise() {
     ws_.room_min = kInf;
     int used = 0;
+    double probe_room[SceneContactWorkspace::kProbes];
+    ws_.probes = 0;
     for (; used < ws_.nl; ++used) {
       const double room = ws_.cache[used] - o_.certify_margin;
       ws_.room_min = std::min(ws_.room_min, room);
-      if (!(room > 0.0)) break;
+      if (!(room > 0.0)) {
+        ws_.probe[0] = used;  // fails every per-entry check
+        ws_.probes = 1;
+        break;
+      }
       ws_.inv[used] = 1.0 / room;
+      // Insertion into the few smallest rooms so far.
+      int k = ws_.probes < SceneContactWorkspace::kProbes ? ws_.probes++ : ws_.probes;
+      for (; k > 0 && room < probe_room[k - 1]; --k) {
+        if (k < SceneContactWorkspace::kProbes) {
+          probe_room[k] = probe_room[k - 1];
+          ws_.probe[k] = ws_.probe[k - 1];
+        }
+      }
+      if (k < SceneContactWorkspace::kProbes) {
+        probe_room[k] = room;
+        ws_.probe[k] = used;
+      }
     }
     ws_.normalised = ws_.nl > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
     if (used == 0) {
@@ -275,10 +306,32 @@ class Stepper {
       ws_.second.setZero();
       return;
     }
-    const auto inv = ws_.inv.head(used).array();
+    constexpr int kBlock = 8;
+    using Block = Eigen::Array<double, kBlock, 1>;
+    using In = Eigen::Map<const Block, Eigen::Unaligned>;
+    const int nl = ws_.nl;
+    const double* inv = ws_.inv.data();
     for (int j = 0; j < ws_.n; ++j) {
-      ws_.first[j] = std::max(0.0, (ws_.posture.col(j).head(used).array() * inv).maxCoeff());
-      ws_.second[j] = std::max(0.0, (lever_.col(j).head(used).array() * inv).maxCoeff());
+      const double* p = ws_.posture.data() + static_cast<Eigen::Index>(j) * nl;
+      const double* l = lever_.data() + static_cast<Eigen::Index>(j) * nl;
+      double fj = 0.0, sj = 0.0;
+      int i = 0;
+      if (used >= kBlock) {
+        Block f = Block::Zero(), s = Block::Zero();
+        for (; i + kBlock <= used; i += kBlock) {
+          const Block v = In(inv + i);
+          f = f.max(In(p + i) * v);
+          s = s.max(In(l + i) * v);
+        }
+        fj = f.maxCoeff();
+        sj = s.maxCoeff();
+      }
+      for (; i < used; ++i) {
+        fj = std::max(fj, p[i] * inv[i]);
+        sj = std::max(sj, l[i] * inv[i]);
+      }
+      ws_.first[j] = fj;
+      ws_.second[j] = sj;
     }
   }
 
@@ -356,6 +409,26 @@ class Stepper {
       worst = std::min(worst, c[i] - std::max(f, t) - q);
       at_to = std::min(at_to, c[i] - t - q);
     }
+  }
+
+  // Whether a probe entry (see the workspace) fails the per-entry check, which then fails too:
+  // its value, the same sums as entryCheck's, is at most the margin.
+  bool probeFails() const {
+    const int nl = ws_.nl, n = ws_.n;
+    const double* p = ws_.posture.data();
+    const double* l = lever_.data();
+    for (int k = 0; k < ws_.probes; ++k) {
+      const int i = ws_.probe[k];
+      double f = 0.0, t = 0.0, q = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double pj = p[static_cast<Eigen::Index>(j) * nl + i];
+        f += pj * ws_.a_from[j];
+        t += pj * ws_.a_to[j];
+        q += l[static_cast<Eigen::Index>(j) * nl + i] * ws_.weights[j];
+      }
+      if (ws_.cache[i] - std::max(f, t) - q <= o_.certify_margin) return true;
+    }
+    return false;
   }
 
   // The part [0, s] of the step that the cache proves free (starting at `from`).
@@ -472,9 +545,11 @@ double SceneContactModel::step(ContactWorkspace& base,
     }
     if (!free) {
       double worst = kInf;
-      st.entryCheck(worst, at_to);
-      e_to = &ws.e_to;
-      free = worst > margin;
+      if (!st.probeFails()) {
+        st.entryCheck(worst, at_to);
+        e_to = &ws.e_to;
+        free = worst > margin;
+      }
       if (free && !ws.normalised) s_to = kInf;  // no one-row form to continue with
     }
     if (free) {
