@@ -160,6 +160,43 @@ bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) 
   return true;
 }
 
+// std::max, std::min and std::clamp(s, 0, 1), by value: an accumulator passed by reference to
+// std::max can stay in memory through a loop, a chain of store-load latencies.
+inline double maxOf(double a, double b) { return a < b ? b : a; }
+inline double minOf(double a, double b) { return b < a ? b : a; }
+inline double clamp01(double s) { return s < 0.0 ? 0.0 : 1.0 < s ? 1.0 : s; }
+
+// The certified head and tail of a step (Stepper::certifiedHead, certifiedTail): the fraction s
+// of the step with every entry's room (cache - moved - margin) above s times its displacement
+// over the step. Out of line: inlined into the step, the accumulator, live across the step's
+// later calls (which preserve no floating-point register), stays in memory through the loop.
+[[gnu::noinline]] double headFraction(const double* cache, const double* moved, const double* disp,
+                                      int nl, double margin) {
+  double s = kInf;
+  for (int i = 0; i < nl; ++i) {
+    const double room = cache[i] - moved[i] - margin;
+    if (disp[i] > 0.0) {
+      s = minOf(s, room / disp[i]);
+    } else if (room <= 0.0) {
+      s = 0.0;
+    }
+  }
+  return clamp01(s);
+}
+[[gnu::noinline]] double tailFraction(const double* cache, const double* disp, int nl,
+                                      double margin) {
+  double s = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const double room = cache[i] - margin;
+    if (disp[i] > 0.0) {
+      s = maxOf(s, 1.0 - room / disp[i]);
+    } else if (room <= 0.0) {
+      s = 1.0;
+    }
+  }
+  return clamp01(s);
+}
+
 // Bit for bit (a -0.0 is not a 0.0): the posture a kept full refresh was made at.
 bool identical(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
   return a.size() == b.size() &&
@@ -438,30 +475,13 @@ class Stepper {
   // The same for a cache `cache` at `cache_q` (the one before a refresh).
   double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from, const Eigen::VectorXd& cache,
                        const Eigen::VectorXd& cache_q) const {
-    double s = kInf;
     detail::linkDisplacements(lever_, from, cache_q, ws_.e_from);
-    for (int i = 0; i < ws_.nl; ++i) {
-      const double room = cache[i] - ws_.e_from[i] - o_.certify_margin;
-      if (ws_.disp[i] > 0.0) {
-        s = std::min(s, room / ws_.disp[i]);
-      } else if (room <= 0.0) {
-        s = 0.0;
-      }
-    }
-    return std::clamp(s, 0.0, 1.0);
+    return headFraction(cache.data(), ws_.e_from.data(), ws_.disp.data(), ws_.nl,
+                        o_.certify_margin);
   }
   // The part [s, 1] of the step that the cache, just refreshed at `to`, proves free.
   double certifiedTail() const {
-    double s = 0.0;
-    for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - o_.certify_margin;
-      if (ws_.disp[i] > 0.0) {
-        s = std::max(s, 1.0 - room / ws_.disp[i]);
-      } else if (room <= 0.0) {
-        s = 1.0;
-      }
-    }
-    return std::clamp(s, 0.0, 1.0);
+    return tailFraction(ws_.cache.data(), ws_.disp.data(), ws_.nl, o_.certify_margin);
   }
 
   // First colliding sample after `lo` (up to which the step is known free) and before `tail`
@@ -571,7 +591,7 @@ double SceneContactModel::step(ContactWorkspace& base,
 
   detail::linkDisplacements(lever, to, from, ws.disp);
   double bmax = 0.0;
-  for (int i = 0; i < ws.nl; ++i) bmax = std::max(bmax, ws.disp[i]);
+  if (ws.nl) bmax = maxOf(bmax, ws.disp.maxCoeff());
 
   if (options_.mode != ContactMode::kBlock) {
     // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an
