@@ -542,22 +542,35 @@ double SceneContactModel::step(ContactWorkspace& base,
   // before a refresh. This is the common case.
   if (ws.cache_valid) {
     const bool continuing = ws.have_last && same(from, ws.last_to);
+    // One pass over the joints: the moves, their second-order weights
+    // (detail::secondOrderWeights) and the one-row sums, each in joint order, so that the
+    // three sums' dependency chains run side by side.
+    const double* cache_q = ws.cache_q.data();
+    const double* first = ws.first.data();
+    const double* second = ws.second.data();
+    double* a_to = ws.a_to.data();
+    double* a_from = ws.a_from.data();
+    double* a_max = ws.a_max.data();
+    double* weights = ws.weights.data();
+    double prefix = 0.0, sum_to = 0.0, sum_from = 0.0, quad = 0.0;
     for (int j = 0; j < ws.n; ++j) {
-      ws.a_to[j] = std::abs(to[j] - ws.cache_q[j]);
-      ws.a_from[j] = std::abs(from[j] - ws.cache_q[j]);
-      ws.a_max[j] = std::max(ws.a_to[j], ws.a_from[j]);
+      const double t = std::abs(to[j] - cache_q[j]), f = std::abs(from[j] - cache_q[j]);
+      const double m = maxOf(t, f);
+      const double w = m * prefix;
+      prefix += m;
+      a_to[j] = t;
+      a_from[j] = f;
+      a_max[j] = m;
+      weights[j] = w;
+      sum_to += first[j] * t;
+      sum_from += first[j] * f;
+      quad += second[j] * w;
     }
-    detail::secondOrderWeights(ws.a_max.data(), ws.n, ws.weights.data());
     bool free = false;
     double at_to = -kInf, s_to = kInf;
     if (ws.normalised) {
-      double s_from = continuing ? ws.last_s : 0.0, quad = 0.0;
-      s_to = 0.0;
-      for (int j = 0; j < ws.n; ++j) {
-        s_to += ws.first[j] * ws.a_to[j];
-        if (!continuing) s_from += ws.first[j] * ws.a_from[j];
-        quad += ws.second[j] * ws.weights[j];
-      }
+      const double s_from = continuing ? ws.last_s : sum_from;
+      s_to = sum_to;
       free = std::max(s_from, s_to) + quad < 1.0;
       // Entry i's clearance at `to` is >= cache[i] - (s_to + quad) room_i = margin + (1 - s_to -
       // quad) room_i.
