@@ -311,32 +311,42 @@ class Stepper {
   // order.
   // It also picks the probes: the entries of least room (or the first without room).
   void normalise() {
-    ws_.room_min = kInf;
+    // (In locals, not the workspace's members, which the compiler would keep in memory through
+    // the loop: a store-load chain per entry.)
+    constexpr int kProbes = SceneContactWorkspace::kProbes;
+    const double* cache = ws_.cache.data();
+    double* inv_room = ws_.inv.data();
+    const double margin = o_.certify_margin;
+    double room_min = kInf;
+    double probe_room[kProbes];
+    int probe[kProbes];
+    int probes = 0;
     int used = 0;
-    double probe_room[SceneContactWorkspace::kProbes];
-    ws_.probes = 0;
     for (; used < ws_.nl; ++used) {
-      const double room = ws_.cache[used] - o_.certify_margin;
-      ws_.room_min = std::min(ws_.room_min, room);
+      const double room = cache[used] - margin;
+      room_min = minOf(room_min, room);
       if (!(room > 0.0)) {
-        ws_.probe[0] = used;  // fails every per-entry check
-        ws_.probes = 1;
+        probe[0] = used;  // fails every per-entry check
+        probes = 1;
         break;
       }
-      ws_.inv[used] = 1.0 / room;
+      inv_room[used] = 1.0 / room;
       // Insertion into the few smallest rooms so far.
-      int k = ws_.probes < SceneContactWorkspace::kProbes ? ws_.probes++ : ws_.probes;
+      int k = probes < kProbes ? probes++ : probes;
       for (; k > 0 && room < probe_room[k - 1]; --k) {
-        if (k < SceneContactWorkspace::kProbes) {
+        if (k < kProbes) {
           probe_room[k] = probe_room[k - 1];
-          ws_.probe[k] = ws_.probe[k - 1];
+          probe[k] = probe[k - 1];
         }
       }
-      if (k < SceneContactWorkspace::kProbes) {
+      if (k < kProbes) {
         probe_room[k] = room;
-        ws_.probe[k] = used;
+        probe[k] = used;
       }
     }
+    ws_.room_min = room_min;
+    ws_.probes = probes;
+    std::copy(probe, probe + probes, ws_.probe);
     ws_.normalised = ws_.nl > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
     if (used == 0) {
       ws_.first.setZero();
