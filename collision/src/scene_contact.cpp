@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <typeinfo>
 
 #include "imitate/core/error.hpp"
@@ -68,6 +69,7 @@ class SceneContactWorkspace final : public ContactWorkspace {
         a_max(n),
         weights(n),
         quad(nl),
+        inv(nl),
         disp(nl),
         scratch(nl),
         e_to(nl),
@@ -77,7 +79,14 @@ class SceneContactWorkspace final : public ContactWorkspace {
         cache_q(n),
         cache(nl),
         rest_q(n),
-        end_q(n) {
+        end_q(n),
+        head_cache_q(n),
+        head_cache(nl),
+        full_q(n),
+        full_cache(nl),
+        full_posture(nl, n),
+        full_first(n),
+        full_second(n) {
     cache_q.setZero();
     cache.setConstant(-kInf);
     posture.setZero();
@@ -103,6 +112,12 @@ class SceneContactWorkspace final : public ContactWorkspace {
   double last_s = 0.0;                           // first's term from cache_q to last_to
   Eigen::VectorXd a_to, a_from, a_max, weights;  // per joint: |to - cache_q|, |from - cache_q|
   Eigen::VectorXd quad;                          // per entry: the second-order term
+  Eigen::VectorXd inv;                           // per entry: 1 / room (normalise's scratch)
+  // The entries of least room at the cache (or the first without room): a step whose one-row
+  // certificate fails checks them first, as the per-entry check most often fails there.
+  static constexpr int kProbes = 4;
+  int probe[kProbes] = {};
+  int probes = 0;
   Eigen::VectorXd disp;     // per link: largest point displacement over the whole step [m]
   Eigen::VectorXd scratch;  // per link clearances of a sweep sample
   // Per entry: the first-order posture bound from the cache posture to this step's `to` and
@@ -122,6 +137,20 @@ class SceneContactWorkspace final : public ContactWorkspace {
   // The last step ended at end_q, which is known to be free.
   bool end_free = false;
   Eigen::VectorXd end_q;
+  // The cache before a block step's refresh, for the step's certified head.
+  Eigen::VectorXd head_cache_q, head_cache;
+  // The last full refresh (SceneContactModel::clearance: every entry exact) at full_q, with the
+  // query switches and margin it was made with. Its cache, posture lever arms and normalised
+  // certificate are functions of the posture alone, so a rollout's clearance at the same start
+  // restores them instead of recomputing: the same values, without the queries.
+  bool full_valid = false;
+  bool full_cull = false, full_closed_form = false, full_normalised = false;
+  int full_probe[kProbes] = {};
+  int full_probes = 0;
+  double full_margin = 0.0, full_room_min = 0.0;
+  Eigen::VectorXd full_q, full_cache;
+  Eigen::MatrixXd full_posture;
+  Eigen::VectorXd full_first, full_second;
   ContactCounters counters;
 };
 
@@ -129,6 +158,49 @@ bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) 
   for (int j = 0; j < a.size(); ++j)
     if (a[j] != b[j]) return false;
   return true;
+}
+
+// std::max, std::min and std::clamp(s, 0, 1), by value: an accumulator passed by reference to
+// std::max can stay in memory through a loop, a chain of store-load latencies.
+inline double maxOf(double a, double b) { return a < b ? b : a; }
+inline double minOf(double a, double b) { return b < a ? b : a; }
+inline double clamp01(double s) { return s < 0.0 ? 0.0 : 1.0 < s ? 1.0 : s; }
+
+// The certified head and tail of a step (Stepper::certifiedHead, certifiedTail): the fraction s
+// of the step with every entry's room (cache - moved - margin) above s times its displacement
+// over the step. Out of line: inlined into the step, the accumulator, live across the step's
+// later calls (which preserve no floating-point register), stays in memory through the loop.
+[[gnu::noinline]] double headFraction(const double* cache, const double* moved, const double* disp,
+                                      int nl, double margin) {
+  double s = kInf;
+  for (int i = 0; i < nl; ++i) {
+    const double room = cache[i] - moved[i] - margin;
+    if (disp[i] > 0.0) {
+      s = minOf(s, room / disp[i]);
+    } else if (room <= 0.0) {
+      s = 0.0;
+    }
+  }
+  return clamp01(s);
+}
+[[gnu::noinline]] double tailFraction(const double* cache, const double* disp, int nl,
+                                      double margin) {
+  double s = 0.0;
+  for (int i = 0; i < nl; ++i) {
+    const double room = cache[i] - margin;
+    if (disp[i] > 0.0) {
+      s = maxOf(s, 1.0 - room / disp[i]);
+    } else if (room <= 0.0) {
+      s = 1.0;
+    }
+  }
+  return clamp01(s);
+}
+
+// Bit for bit (a -0.0 is not a 0.0): the posture a kept full refresh was made at.
+bool identical(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0;
 }
 
 }  // namespace
@@ -165,15 +237,21 @@ class Stepper {
   // Refreshes the cache at q: exact per-link clearances below the horizon. The old cache,
   // moved by the lever bound, is a valid lower bound at q: links it keeps above the horizon
   // are not queried again. Returns the minimum.
-  double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth) {
+  // `first_order`, when given, is the posture bound's first-order term from the cache posture to
+  // q (posture * |q - cache_q|), already computed by the step.
+  double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth,
+                 const Eigen::VectorXd* first_order = nullptr) {
     ++ws_.counters.refreshes;
     if (ws_.cache_valid) {
       // The old cache moved to q by the posture bound at the old cache posture.
       for (int j = 0; j < ws_.n; ++j) ws_.a_from[j] = std::abs(q[j] - ws_.cache_q[j]);
       detail::secondOrderWeights(ws_.a_from.data(), ws_.n, ws_.weights.data());
-      detail::leverSums(ws_.posture, ws_.a_from.data(), ws_.e_from);
+      if (!first_order) {
+        detail::leverSums(ws_.posture, ws_.a_from.data(), ws_.e_from);
+        first_order = &ws_.e_from;
+      }
       detail::leverSums(lever_, ws_.weights.data(), ws_.scratch);
-      ws_.cache -= ws_.e_from + ws_.scratch;
+      ws_.cache -= *first_order + ws_.scratch;
     } else {
       ws_.cache.setConstant(-kInf);
     }
@@ -187,22 +265,121 @@ class Stepper {
     ws_.have_last = true;
     return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
   }
-  // The normalised one-row certificate of the fresh cache (see the workspace).
+  // SceneContactModel::clearance: refresh(q, kInf, true), which makes every entry exact, so that
+  // the cache and all that follows from it depend on q (and the query switches and margin) alone;
+  // the last such refresh is kept and restored for the same q.
+  double fullRefresh(const Eigen::Ref<const Eigen::VectorXd>& q) {
+    if (ws_.full_valid && identical(q, ws_.full_q) && ws_.full_cull == query_.cull &&
+        ws_.full_closed_form == query_.closed_form && ws_.full_margin == o_.certify_margin) {
+      ++ws_.counters.refreshes;
+      ws_.cache = ws_.full_cache;
+      ws_.posture = ws_.full_posture;
+      ws_.first = ws_.full_first;
+      ws_.second = ws_.full_second;
+      ws_.room_min = ws_.full_room_min;
+      ws_.normalised = ws_.full_normalised;
+      std::copy(ws_.full_probe, ws_.full_probe + SceneContactWorkspace::kProbes, ws_.probe);
+      ws_.probes = ws_.full_probes;
+      ws_.cache_q = q;
+      ws_.cache_valid = true;
+      ws_.last_to = q;
+      ws_.last_s = 0.0;
+      ws_.have_last = true;
+      return ws_.cache.size() ? ws_.cache.minCoeff() : kInf;
+    }
+    const double c = refresh(q, kInf, true);
+    ws_.full_valid = true;
+    ws_.full_q = q;
+    ws_.full_cull = query_.cull;
+    ws_.full_closed_form = query_.closed_form;
+    ws_.full_margin = o_.certify_margin;
+    ws_.full_cache = ws_.cache;
+    ws_.full_posture = ws_.posture;
+    ws_.full_first = ws_.first;
+    ws_.full_second = ws_.second;
+    ws_.full_room_min = ws_.room_min;
+    ws_.full_normalised = ws_.normalised;
+    std::copy(ws_.probe, ws_.probe + SceneContactWorkspace::kProbes, ws_.full_probe);
+    ws_.full_probes = ws_.probes;
+    return c;
+  }
+
+  // The normalised one-row certificate of the fresh cache (see the workspace): over the entries
+  // up to the first without room, first[j] = max(0, max_i posture(i, j) / room_i) and likewise
+  // second from the lever arms. Column by column (the matrices are column-major), eight entries
+  // at a time in SIMD packets; the largest of the (non-negative, finite) terms is the same in any
+  // order.
+  // It also picks the probes: the entries of least room (or the first without room).
   void normalise() {
-    ws_.first.setZero();
-    ws_.second.setZero();
-    ws_.room_min = kInf;
-    for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - o_.certify_margin;
-      ws_.room_min = std::min(ws_.room_min, room);
-      if (!(room > 0.0)) break;
-      const double inv = 1.0 / room;
-      for (int j = 0; j < ws_.n; ++j) {
-        ws_.first[j] = std::max(ws_.first[j], ws_.posture(i, j) * inv);
-        ws_.second[j] = std::max(ws_.second[j], lever_(i, j) * inv);
+    // (In locals, not the workspace's members, which the compiler would keep in memory through
+    // the loop: a store-load chain per entry.)
+    constexpr int kProbes = SceneContactWorkspace::kProbes;
+    const double* cache = ws_.cache.data();
+    double* inv_room = ws_.inv.data();
+    const double margin = o_.certify_margin;
+    double room_min = kInf;
+    double probe_room[kProbes];
+    int probe[kProbes];
+    int probes = 0;
+    int used = 0;
+    for (; used < ws_.nl; ++used) {
+      const double room = cache[used] - margin;
+      room_min = minOf(room_min, room);
+      if (!(room > 0.0)) {
+        probe[0] = used;  // fails every per-entry check
+        probes = 1;
+        break;
+      }
+      inv_room[used] = 1.0 / room;
+      // Insertion into the few smallest rooms so far.
+      int k = probes < kProbes ? probes++ : probes;
+      for (; k > 0 && room < probe_room[k - 1]; --k) {
+        if (k < kProbes) {
+          probe_room[k] = probe_room[k - 1];
+          probe[k] = probe[k - 1];
+        }
+      }
+      if (k < kProbes) {
+        probe_room[k] = room;
+        probe[k] = used;
       }
     }
+    ws_.room_min = room_min;
+    ws_.probes = probes;
+    std::copy(probe, probe + probes, ws_.probe);
     ws_.normalised = ws_.nl > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
+    if (used == 0) {
+      ws_.first.setZero();
+      ws_.second.setZero();
+      return;
+    }
+    constexpr int kBlock = 8;
+    using Block = Eigen::Array<double, kBlock, 1>;
+    using In = Eigen::Map<const Block, Eigen::Unaligned>;
+    const int nl = ws_.nl;
+    const double* inv = ws_.inv.data();
+    for (int j = 0; j < ws_.n; ++j) {
+      const double* p = ws_.posture.data() + static_cast<Eigen::Index>(j) * nl;
+      const double* l = lever_.data() + static_cast<Eigen::Index>(j) * nl;
+      double fj = 0.0, sj = 0.0;
+      int i = 0;
+      if (used >= kBlock) {
+        Block f = Block::Zero(), s = Block::Zero();
+        for (; i + kBlock <= used; i += kBlock) {
+          const Block v = In(inv + i);
+          f = f.max(In(p + i) * v);
+          s = s.max(In(l + i) * v);
+        }
+        fj = f.maxCoeff();
+        sj = s.maxCoeff();
+      }
+      for (; i < used; ++i) {
+        fj = std::max(fj, p[i] * inv[i]);
+        sj = std::max(sj, l[i] * inv[i]);
+      }
+      ws_.first[j] = fj;
+      ws_.second[j] = sj;
+    }
   }
 
   // Links closer than this get exact values at a refresh. Above twice the certificate margin,
@@ -227,33 +404,94 @@ class Stepper {
     return ws_.scratch.size() ? ws_.scratch.minCoeff() : kInf;
   }
 
+  // The per-entry form of a step's certificate: e_from = posture a_from, e_to = posture a_to and
+  // quad = lever weights (each sum in joint order from 0.0, as detail::leverSums), worst = min_i
+  // cache_i - max(e_from_i, e_to_i) - quad_i, at_to = min_i cache_i - e_to_i - quad_i. One pass in
+  // blocks of eight entries (SIMD packets); the minima are the same in any order.
+  void entryCheck(double& worst, double& at_to) const {
+    constexpr int kBlock = 8;
+    using Block = Eigen::Array<double, kBlock, 1>;
+    using In = Eigen::Map<const Block, Eigen::Unaligned>;
+    using Out = Eigen::Map<Block, Eigen::Unaligned>;
+    const int nl = ws_.nl, n = ws_.n;
+    const double* p = ws_.posture.data();
+    const double* l = lever_.data();
+    const double* af = ws_.a_from.data();
+    const double* at = ws_.a_to.data();
+    const double* w = ws_.weights.data();
+    const double* c = ws_.cache.data();
+    double* ef = ws_.e_from.data();
+    double* et = ws_.e_to.data();
+    double* qd = ws_.quad.data();
+    Block worst_b = Block::Constant(kInf), at_b = Block::Constant(kInf);
+    int i = 0;
+    for (; i + kBlock <= nl; i += kBlock) {
+      Block f = Block::Zero(), t = Block::Zero(), q = Block::Zero();
+      for (int j = 0; j < n; ++j) {
+        const In pj(p + static_cast<Eigen::Index>(j) * nl + i);
+        f += pj * af[j];
+        t += pj * at[j];
+        q += In(l + static_cast<Eigen::Index>(j) * nl + i) * w[j];
+      }
+      Out(ef + i) = f;
+      Out(et + i) = t;
+      Out(qd + i) = q;
+      const Block ci = In(c + i);
+      worst_b = worst_b.min(ci - f.max(t) - q);
+      at_b = at_b.min(ci - t - q);
+    }
+    worst = i > 0 ? worst_b.minCoeff() : kInf;
+    at_to = i > 0 ? at_b.minCoeff() : kInf;
+    for (; i < nl; ++i) {
+      double f = 0.0, t = 0.0, q = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double pj = p[static_cast<Eigen::Index>(j) * nl + i];
+        f += pj * af[j];
+        t += pj * at[j];
+        q += l[static_cast<Eigen::Index>(j) * nl + i] * w[j];
+      }
+      ef[i] = f;
+      et[i] = t;
+      qd[i] = q;
+      worst = std::min(worst, c[i] - std::max(f, t) - q);
+      at_to = std::min(at_to, c[i] - t - q);
+    }
+  }
+
+  // Whether a probe entry (see the workspace) fails the per-entry check, which then fails too:
+  // its value, the same sums as entryCheck's, is at most the margin.
+  bool probeFails() const {
+    const int nl = ws_.nl, n = ws_.n;
+    const double* p = ws_.posture.data();
+    const double* l = lever_.data();
+    for (int k = 0; k < ws_.probes; ++k) {
+      const int i = ws_.probe[k];
+      double f = 0.0, t = 0.0, q = 0.0;
+      for (int j = 0; j < n; ++j) {
+        const double pj = p[static_cast<Eigen::Index>(j) * nl + i];
+        f += pj * ws_.a_from[j];
+        t += pj * ws_.a_to[j];
+        q += l[static_cast<Eigen::Index>(j) * nl + i] * ws_.weights[j];
+      }
+      if (ws_.cache[i] - std::max(f, t) - q <= o_.certify_margin) return true;
+    }
+    return false;
+  }
+
   // The part [0, s] of the step that the cache proves free (starting at `from`).
   double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from) const {
-    if (!ws_.cache_valid) return 0.0;
-    double s = kInf;
-    detail::linkDisplacements(lever_, from, ws_.cache_q, ws_.e_from);
-    for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - ws_.e_from[i] - o_.certify_margin;
-      if (ws_.disp[i] > 0.0) {
-        s = std::min(s, room / ws_.disp[i]);
-      } else if (room <= 0.0) {
-        s = 0.0;
-      }
-    }
-    return std::clamp(s, 0.0, 1.0);
+    return ws_.cache_valid ? certifiedHead(from, ws_.cache, ws_.cache_q) : 0.0;
+  }
+  // The same for a cache `cache` at `cache_q` (the one before a refresh).
+  double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from, const Eigen::VectorXd& cache,
+                       const Eigen::VectorXd& cache_q) const {
+    detail::linkDisplacements(lever_, from, cache_q, ws_.e_from);
+    return headFraction(cache.data(), ws_.e_from.data(), ws_.disp.data(), ws_.nl,
+                        o_.certify_margin);
   }
   // The part [s, 1] of the step that the cache, just refreshed at `to`, proves free.
   double certifiedTail() const {
-    double s = 0.0;
-    for (int i = 0; i < ws_.nl; ++i) {
-      const double room = ws_.cache[i] - o_.certify_margin;
-      if (ws_.disp[i] > 0.0) {
-        s = std::max(s, 1.0 - room / ws_.disp[i]);
-      } else if (room <= 0.0) {
-        s = 1.0;
-      }
-    }
-    return std::clamp(s, 0.0, 1.0);
+    return tailFraction(ws_.cache.data(), ws_.disp.data(), ws_.nl, o_.certify_margin);
   }
 
   // First colliding sample after `lo` (up to which the step is known free) and before `tail`
@@ -302,6 +540,9 @@ double SceneContactModel::step(ContactWorkspace& base,
   const double margin = options_.certify_margin;
   ++ws.counters.steps;
   info = StepContact{};
+  // Set when the per-entry check below ran: e_to then holds posture * |to - cache_q|, which a
+  // refresh at `to` needs first.
+  const Eigen::VectorXd* e_to = nullptr;
 
   // (1) The cached clearance proves the whole sweep free. The posture bound (see
   // CollisionWorld::postureLevers) is first order at either end (convex along the segment, so its
@@ -311,38 +552,47 @@ double SceneContactModel::step(ContactWorkspace& base,
   // before a refresh. This is the common case.
   if (ws.cache_valid) {
     const bool continuing = ws.have_last && same(from, ws.last_to);
+    // One pass over the joints: the moves, their second-order weights
+    // (detail::secondOrderWeights) and the one-row sums, each in joint order, so that the
+    // three sums' dependency chains run side by side.
+    const double* cache_q = ws.cache_q.data();
+    const double* first = ws.first.data();
+    const double* second = ws.second.data();
+    double* a_to = ws.a_to.data();
+    double* a_from = ws.a_from.data();
+    double* a_max = ws.a_max.data();
+    double* weights = ws.weights.data();
+    double prefix = 0.0, sum_to = 0.0, sum_from = 0.0, quad = 0.0;
     for (int j = 0; j < ws.n; ++j) {
-      ws.a_to[j] = std::abs(to[j] - ws.cache_q[j]);
-      ws.a_from[j] = std::abs(from[j] - ws.cache_q[j]);
-      ws.a_max[j] = std::max(ws.a_to[j], ws.a_from[j]);
+      const double t = std::abs(to[j] - cache_q[j]), f = std::abs(from[j] - cache_q[j]);
+      const double m = maxOf(t, f);
+      const double w = m * prefix;
+      prefix += m;
+      a_to[j] = t;
+      a_from[j] = f;
+      a_max[j] = m;
+      weights[j] = w;
+      sum_to += first[j] * t;
+      sum_from += first[j] * f;
+      quad += second[j] * w;
     }
-    detail::secondOrderWeights(ws.a_max.data(), ws.n, ws.weights.data());
     bool free = false;
     double at_to = -kInf, s_to = kInf;
     if (ws.normalised) {
-      double s_from = continuing ? ws.last_s : 0.0, quad = 0.0;
-      s_to = 0.0;
-      for (int j = 0; j < ws.n; ++j) {
-        s_to += ws.first[j] * ws.a_to[j];
-        if (!continuing) s_from += ws.first[j] * ws.a_from[j];
-        quad += ws.second[j] * ws.weights[j];
-      }
+      const double s_from = continuing ? ws.last_s : sum_from;
+      s_to = sum_to;
       free = std::max(s_from, s_to) + quad < 1.0;
       // Entry i's clearance at `to` is >= cache[i] - (s_to + quad) room_i = margin + (1 - s_to -
       // quad) room_i.
       if (free) at_to = margin + (1.0 - (s_to + quad)) * ws.room_min;
     }
     if (!free) {
-      detail::leverSums(ws.posture, ws.a_from.data(), ws.e_from);
-      detail::leverSums(ws.posture, ws.a_to.data(), ws.e_to);
-      detail::leverSums(lever, ws.weights.data(), ws.quad);
       double worst = kInf;
-      at_to = kInf;
-      for (int i = 0; i < ws.nl; ++i) {
-        worst = std::min(worst, ws.cache[i] - std::max(ws.e_from[i], ws.e_to[i]) - ws.quad[i]);
-        at_to = std::min(at_to, ws.cache[i] - ws.e_to[i] - ws.quad[i]);
+      if (!st.probeFails()) {
+        st.entryCheck(worst, at_to);
+        e_to = &ws.e_to;
+        free = worst > margin;
       }
-      free = worst > margin;
       if (free && !ws.normalised) s_to = kInf;  // no one-row form to continue with
     }
     if (free) {
@@ -356,7 +606,7 @@ double SceneContactModel::step(ContactWorkspace& base,
       } else {
         detail::linkDisplacements(lever, to, from, ws.disp);
         const double bmax = ws.nl ? ws.disp.maxCoeff() : 0.0;
-        info.clearance = st.refresh(to, st.horizon(bmax), true);
+        info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
       }
       return 1.0;
     }
@@ -364,13 +614,13 @@ double SceneContactModel::step(ContactWorkspace& base,
 
   detail::linkDisplacements(lever, to, from, ws.disp);
   double bmax = 0.0;
-  for (int i = 0; i < ws.nl; ++i) bmax = std::max(bmax, ws.disp[i]);
+  if (ws.nl) bmax = maxOf(bmax, ws.disp.maxCoeff());
 
   if (options_.mode != ContactMode::kBlock) {
     // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an
     // obstacle shows, as contact (penalty) and as the deepest sample's clearance (both).
     double lo = st.certifiedHead(from);
-    info.clearance = st.refresh(to, st.horizon(bmax), true);
+    info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
     ws.end_free = false;
     const bool penalty = options_.mode == ContactMode::kPenalty;
     if (info.clearance < 0.0) {
@@ -391,7 +641,7 @@ double SceneContactModel::step(ContactWorkspace& base,
   // Block.
   const bool at_rest = ws.resting && same(from, ws.rest_q);
   if (bmax <= 0.0) {  // no motion
-    info.clearance = at_rest ? ws.rest_c : st.refresh(to, st.horizon(bmax), true);
+    info.clearance = at_rest ? ws.rest_c : st.refresh(to, st.horizon(bmax), true, e_to);
     info.contact = info.clearance < 0.0;
     return 1.0;
   }
@@ -409,18 +659,28 @@ double SceneContactModel::step(ContactWorkspace& base,
   } else if (!(ws.end_free && same(from, ws.end_q)) && st.collidesAt(from, to, 0.0)) {
     // Already inside (a start in collision): let the arm move, it can only get out.
     info.contact = true;
-    info.clearance = st.refresh(to, st.horizon(bmax), true);
+    info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
     ws.end_free = ws.resting = false;
     return 1.0;
   }
-  lo = std::max(lo, st.certifiedHead(from));
-  const double c_to = st.refresh(to, st.horizon(bmax), false);
+  // The head certified by the cache before the refresh, which is kept for it: only needed when
+  // a grid point lies before the tail (the first is at ds), since the sweep samples none else
+  // and the first colliding grid point does not depend on the head.
+  const bool head_cache = ws.cache_valid;
+  if (head_cache) {
+    ws.head_cache = ws.cache;
+    ws.head_cache_q = ws.cache_q;
+  }
+  const double c_to = st.refresh(to, st.horizon(bmax), false, e_to);
   const bool to_free = c_to > margin;
   const double tail = to_free ? st.certifiedTail() : 1.0;
   double hi = -1.0;
-  if (!to_free || tail > lo) {
-    hi = st.sweep(from, to, bmax, tail, lo);
-    if (hi < 0.0 && !to_free) hi = 1.0;
+  if (!to_free || tail > options_.sweep_resolution / bmax) {
+    if (head_cache) lo = std::max(lo, st.certifiedHead(from, ws.head_cache, ws.head_cache_q));
+    if (!to_free || tail > lo) {
+      hi = st.sweep(from, to, bmax, tail, lo);
+      if (hi < 0.0 && !to_free) hi = 1.0;
+    }
   }
   if (hi < 0.0) {
     info.clearance = c_to;
@@ -450,7 +710,7 @@ double SceneContactModel::clearance(ContactWorkspace& base,
   SceneContactWorkspace& ws = cast(base, world_.get());
   checkSize("SceneContactModel::clearance q", ws.n, q.size());
   Stepper st(*world_, options_, ws);
-  const double c = st.refresh(q, kInf, true);
+  const double c = st.fullRefresh(q);
   ws.resting = false;
   ws.end_free = c > 0.0;
   ws.end_q = q;
