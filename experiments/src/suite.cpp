@@ -111,7 +111,8 @@ class Resolver {
     if (n.IsMap()) {
       if (n.size() == 1) {
         const std::string key = keyText(c_, n.begin()->first, field);
-        const YAML::Node& arg = n.begin()->second;
+        // A copy (a Node is a handle): the iterator's pair dies with the temporary iterator.
+        const YAML::Node arg = n.begin()->second;
         if (key == "uniform") {
           const Eigen::VectorXd r = numbers(arg, field + ".uniform", 2);
           if (!(r[0] <= r[1])) throw InputError(c_.where(arg, field) + ": uniform needs lo <= hi");
