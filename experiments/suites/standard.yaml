@@ -16,7 +16,8 @@ suite:
   arms: [hoap3, panda]
   instances: 20
   max_draws: 600
-  certify: {planning_time: 10, validity_checks: 200000, attempts: 2, recheck: 0.001}
+  # The planner stops at 200,000 validity checks (deterministic); the time cap only guards.
+  certify: {planning_time: 60, validity_checks: 200000, attempts: 2, recheck: 0.001}
   # The Panda's exploration scale from experiments/specs/panda.yaml (its GMR spread is ~4x
   # smaller than HOAP-3's; the reason is there). panda.yaml's 200 OMPL attempts are not used:
   # each attempt may plan for up to 1 s, which a suite of many blocked instances cannot afford.
@@ -42,8 +43,10 @@ methods:
   - modulation
   - modulation+cmaes
 # The quick slice: every family and arm, one instance each, six methods, a cap of 300 trials.
+# No OMPL method: their 1 s planning-time caps make a cell's record depend on the machine's
+# speed (a slow or loaded machine plans less), and the quick slice checks determinism.
 quick:
   suite: {instances: 1}
-  methods: [ds-only, nac, cmaes, nlopt:LN_COBYLA, ompl+nac, modulation]
+  methods: [ds-only, nac, cmaes, nlopt:LN_COBYLA, ipopt, modulation]
   runs: 1
   budget: {trials: 300}

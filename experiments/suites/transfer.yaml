@@ -17,7 +17,8 @@ suite:
   arms: [hoap3, panda]
   instances: 20
   max_draws: 600
-  certify: {planning_time: 10, validity_checks: 200000, attempts: 2, recheck: 0.001}
+  # The planner stops at 200,000 validity checks (deterministic); the time cap only guards.
+  certify: {planning_time: 60, validity_checks: 200000, attempts: 2, recheck: 0.001}
   method_options:
     panda:
       nac: {exploration: 15}
