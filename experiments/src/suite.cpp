@@ -4,19 +4,18 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <mutex>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
 #include <thread>
 
 #include "imitate/baselines/ompl_method.hpp"
+#include "imitate/collision/obstacle.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/default_model.hpp"
 #include "imitate/core/error.hpp"
@@ -25,6 +24,7 @@
 #include "imitate/core/velocity_model.hpp"
 #include "imitate/experiments/experiment_spec.hpp"
 #include "imitate/experiments/problem_setup.hpp"
+#include "parallel_for.hpp"
 #include "yaml_fields.hpp"
 
 namespace imitate {
@@ -63,13 +63,6 @@ std::string numberText(double v) {
 }
 
 YAML::Node numberNode(double v) { return YAML::Node(numberText(v)); }
-
-Eigen::Matrix3d rpyRotation(const Eigen::Vector3d& rpy) {
-  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
-      .toRotationMatrix();
-}
 
 YAML::Node vec3Node(const Eigen::Vector3d& v) {
   YAML::Node n(YAML::NodeType::Sequence);
@@ -217,7 +210,7 @@ void expandWindowWall(const Ctx& c, const YAML::Node& o, const std::string& f, Y
   const double z0 = off.y() - ws.y() / 2, z1 = off.y() + ws.y() / 2;
   if (!(size.minCoeff() > 0) || !(ws.minCoeff() > 0) || y0 < -hw || y1 > hw || z0 < -hh || z1 > hh)
     throw InputError(c.where(o, f) + ": the window must lie inside the wall, sizes positive");
-  const Eigen::Matrix3d R = rpyRotation(rpy);
+  const Eigen::Matrix3d R = rpyToRotation(rpy);
   auto piece = [&](const char* part, double ya, double yb, double za, double zb) {
     if (yb - ya < 1e-6 || zb - za < 1e-6) return;
     const Eigen::Vector3d local(0.0, (ya + yb) / 2, (za + zb) / 2);
@@ -314,11 +307,6 @@ struct DrawResult {
   DrawOutcome outcome = DrawOutcome::kInvalid;
   SuiteInstance instance;
   std::string why;
-};
-
-struct ArmModelCache {
-  std::mutex mu;
-  std::map<std::string, std::string> json;  // arm -> model JSON
 };
 
 }  // namespace
@@ -501,25 +489,9 @@ GeneratedSuite generateSuite(const ExperimentSpec& spec, int jobs, std::ostream*
         // A batch of draws in parallel; their outcomes are used in draw order.
         const int batch = std::min(max_draws - next, std::max(2 * jobs, su.instances - st.kept));
         std::vector<DrawResult> res(static_cast<size_t>(batch));
-        std::atomic<int> idx{0};
-        std::mutex err_mu;
-        std::string err;
-        auto work = [&]() {
-          for (;;) {
-            const int i = idx.fetch_add(1);
-            if (i >= batch) return;
-            try {
-              res[static_cast<size_t>(i)] = certifyDraw(spec, fam, arm, next + i, models[arm]);
-            } catch (const std::exception& e) {
-              std::lock_guard<std::mutex> lock(err_mu);
-              if (err.empty()) err = e.what();
-            }
-          }
-        };
-        std::vector<std::thread> pool;
-        for (int w = 0; w < std::min(jobs, batch); ++w) pool.emplace_back(work);
-        for (auto& t : pool) t.join();
-        if (!err.empty()) throw InputError(err);
+        parallelFor(batch, jobs, [&](int i) {
+          res[static_cast<size_t>(i)] = certifyDraw(spec, fam, arm, next + i, models[arm]);
+        });
         for (int i = 0; i < batch && st.kept < su.instances; ++i) {
           DrawResult& d = res[static_cast<size_t>(i)];
           ++st.draws;

@@ -20,6 +20,7 @@
 #include "imitate/core/error.hpp"
 #include "imitate/experiments/solution_library.hpp"
 #include "imitate/experiments/warm_start.hpp"
+#include "parallel_for.hpp"
 #include "report/gnuplot.hpp"
 #include "runner_internal.hpp"
 
@@ -29,30 +30,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Runs work(i) for i in [0, n) on `jobs` threads; rethrows the first error as InputError.
-void parallelFor(int n, int jobs, const std::function<void(int)>& work) {
-  std::atomic<int> next{0};
-  std::mutex mu;
-  std::string error;
-  auto worker = [&]() {
-    for (;;) {
-      const int i = next.fetch_add(1);
-      if (i >= n) return;
-      try {
-        work(i);
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(mu);
-        if (error.empty()) error = e.what();
-        return;
-      }
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < std::max(1, std::min(jobs, n)); ++w) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (!error.empty()) throw InputError(error);
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
