@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imitate/core/error.hpp"
+#include "imitate/core/random_fill.hpp"
 
 namespace imitate {
 
@@ -40,6 +41,7 @@ StepwisePolicy::StepwisePolicy(const Problem& problem, const StepwisePolicyOptio
     }
     double logdet = 0.0;
     for (int i = 0; i < n_; ++i) logdet += 2.0 * std::log(llt.matrixL()(i, i));
+    explore_.push_back(explore ? 1 : 0);
     if (explore) {
       ++explored_;
       cov_.push_back(c);
@@ -57,12 +59,36 @@ StepwisePolicy::StepwisePolicy(const Problem& problem, const StepwisePolicyOptio
   y_.resize(n_);
 }
 
+namespace {
+// out = m v for a small dense n x n matrix (column-major) and an n-vector: each entry summed over
+// the columns in order from 0.0, then added to 0.0, as Eigen's matrix-vector kernel does with
+// `noalias() =` (dst zeroed, then dst += 1 * sum), so the values are bit for bit Eigen's (a
+// -0.0 sum becomes +0.0 there too); without Eigen's dynamic-size dispatch.
+inline void smallMatVec(const Eigen::MatrixXd& m, const double* v, double* out) {
+  const Eigen::Index n = m.rows();
+  const double* a = m.data();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    double acc = 0.0;
+    for (Eigen::Index j = 0; j < n; ++j) acc += a[j * n + i] * v[j];
+    out[i] = 0.0 + acc;
+  }
+}
+}  // namespace
+
 void StepwisePolicy::sample(Rng& rng, Eigen::Ref<Eigen::MatrixXd> eps) const {
   checkSize("StepwisePolicy::sample rows", n_, eps.rows());
   checkSize("StepwisePolicy::sample cols", steps_, eps.cols());
+  // Every step draws n normals, explored or not, so that the stream (and every later draw) does
+  // not depend on how many steps explore; an unexplored step's are only skipped over (its
+  // factor is zero, and Eigen's product of a zero factor was +0.0 in every entry).
   for (int k = 0; k < steps_; ++k) {
-    for (int i = 0; i < n_; ++i) z_[i] = rng.normal();
-    eps.col(k).noalias() = chol_[k] * z_;
+    if (explore_[k]) {
+      fillNormals(rng, z_.data(), static_cast<std::size_t>(n_));
+      smallMatVec(chol_[k], z_.data(), eps.col(k).data());
+    } else {
+      skipNormals(rng, static_cast<std::size_t>(n_));
+      eps.col(k).setZero();
+    }
   }
 }
 
@@ -74,10 +100,16 @@ void StepwisePolicy::score(const Eigen::Ref<const Eigen::MatrixXd>& eps, double 
   checkSize("StepwisePolicy::score out cols (n)", n_, out.cols());
   out.setZero();
   double w = 1.0;
-  for (int k = 0; k < steps_; ++k) {
-    y_.noalias() = inv_[k] * eps.col(k);
-    out.noalias() += (w * h_.col(k)) * y_.transpose();
-    w *= discount;
+  for (int k = 0; k < steps_; ++k, w *= discount) {
+    // An unexplored step's inverse is zero: its terms are +-0.0, which change no entry (an entry
+    // is never -0.0: it starts at +0.0, and a sum is -0.0 only of two -0.0).
+    if (!explore_[k]) continue;
+    smallMatVec(inv_[k], eps.col(k).data(), y_.data());
+    // out += (w h_k) y^T, entry by entry as Eigen's outer product: (w h(c, k)) * y_j added.
+    for (int j = 0; j < n_; ++j) {
+      const double yj = y_[j];
+      for (int c = 0; c < K_; ++c) out(c, j) += (w * h_(c, k)) * yj;
+    }
   }
 }
 

@@ -49,6 +49,7 @@ class StepwisePolicy {
   std::vector<Eigen::MatrixXd> chol_;  // lower Cholesky factor of C(t_k)
   std::vector<Eigen::MatrixXd> inv_;   // C(t_k)^-1
   std::vector<double> log_norm_;       // -0.5 (n log 2 pi + log |C|)
+  std::vector<char> explore_;          // step k carries exploration
   mutable Eigen::VectorXd z_, y_;      // scratch (the policy is used by one thread)
 };
 
