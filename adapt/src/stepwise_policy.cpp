@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "imitate/core/error.hpp"
-#include "imitate/core/random_fill.hpp"
 
 namespace imitate {
 
@@ -55,7 +54,7 @@ StepwisePolicy::StepwisePolicy(const Problem& problem, const StepwisePolicyOptio
       log_norm_.push_back(0.0);
     }
   }
-  z_.resize(n_);
+  z_.resize(static_cast<Eigen::Index>(n_) * steps_);
   y_.resize(n_);
 }
 
@@ -81,14 +80,19 @@ void StepwisePolicy::sample(Rng& rng, Eigen::Ref<Eigen::MatrixXd> eps) const {
   // Every step draws n normals, explored or not, so that the stream (and every later draw) does
   // not depend on how many steps explore; an unexplored step's are only skipped over (its
   // factor is zero, and Eigen's product of a zero factor was +0.0 in every entry).
-  for (int k = 0; k < steps_; ++k) {
-    if (explore_[k]) {
-      fillNormals(rng, z_.data(), static_cast<std::size_t>(n_));
-      smallMatVec(chol_[k], z_.data(), eps.col(k).data());
-    } else {
-      skipNormals(rng, static_cast<std::size_t>(n_));
-      eps.col(k).setZero();
+  const auto n = static_cast<std::size_t>(n_);
+  for (int k = 0; k < steps_;) {
+    if (!explore_[k]) {
+      rng.skipNormals(n);
+      eps.col(k++).setZero();
+      continue;
     }
+    // A run of explored steps draws its normals in one call (step k's n, then step k + 1's...).
+    int end = k;
+    while (end < steps_ && explore_[end]) ++end;
+    rng.normals(z_.data(), n * static_cast<std::size_t>(end - k));
+    for (const double* z = z_.data(); k < end; ++k, z += n_)
+      smallMatVec(chol_[k], z, eps.col(k).data());
   }
 }
 

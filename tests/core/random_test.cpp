@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,13 +32,43 @@ TEST(Rng, DifferentSeedsGiveDifferentStreams) {
   EXPECT_EQ(equal, 0);
 }
 
-// The engine is std::mt19937_64, whose 10000th output from the default seed 5489 is fixed by the
-// C++ standard ([rand.predef]): an independent check that the stream is the specified one.
+// The engine is MT19937-64 (std::mt19937_64), whose 10000th output from the default seed 5489 is
+// fixed by the C++ standard ([rand.predef]): an independent check that the stream is the specified
+// one.
 TEST(Rng, EngineIsTheStandardMersenneTwister64) {
   Rng rng(5489u);
   std::uint64_t v = 0;
   for (int i = 0; i < 10000; ++i) v = rng.next();
   EXPECT_EQ(v, 9981545732273789042ull);
+}
+
+// Our engine against the standard library's, output for output, over several state refills and
+// seeds (0, small, large, all ones).
+TEST(Rng, EngineEqualsStdMt19937_64) {
+  for (const std::uint64_t seed : {0ull, 1ull, 5489ull, 0x123456789abcdefull, ~0ull}) {
+    Mt19937_64 ours(seed);
+    std::mt19937_64 theirs(seed);
+    for (int i = 0; i < 5000; ++i) ASSERT_EQ(ours(), theirs()) << "seed " << seed << " draw " << i;
+  }
+}
+
+// The bulk draws are the one-at-a-time ones, bit for bit, and leave the stream at the same place,
+// for counts around the block size (16).
+TEST(Rng, NormalsAndSkipNormalsMatchNormal) {
+  for (const std::size_t count : {0u, 1u, 4u, 15u, 16u, 17u, 33u, 800u}) {
+    Rng one(99), bulk(99), skip(99);
+    std::vector<double> out(count + 1, -7.0);
+    bulk.normals(out.data(), count);
+    skip.skipNormals(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const double v = one.normal();
+      ASSERT_EQ(std::memcmp(&v, &out[i], sizeof v), 0) << "count " << count << " draw " << i;
+    }
+    EXPECT_EQ(out[count], -7.0) << "wrote past the end";
+    const std::uint64_t next = one.next();
+    EXPECT_EQ(bulk.next(), next) << "count " << count;
+    EXPECT_EQ(skip.next(), next) << "count " << count;
+  }
 }
 
 TEST(Rng, UniformIsInUnitIntervalAndFlat) {
