@@ -59,7 +59,10 @@ struct ContactOptions {
   double exact_band = 0.0;
   /// A clearance refresh computes exact distances for pairs closer than this many times the
   /// step's largest point displacement (or exact_band), so the cache also covers the next steps.
-  double refresh_steps = 3.0;
+  /// 5 (callgrind, 64 rollouts): the Panda's start 23 costs 2.73x the unchecked rollout's
+  /// instructions against 2.94x at 3, every other start within 1% of 3's; answers do not depend
+  /// on it (only the refresh counts and the lower bounds above exact_band do).
+  double refresh_steps = 5.0;
   /// Safety margin of the clearance certificates [m], above FCL's distance error.
   double certify_margin = 1e-5;
   bool isValid(std::string* error) const;
