@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
 #include <limits>
+#include <mutex>
+#include <thread>
 
 #include "imitate/core/error.hpp"
 
@@ -19,6 +23,7 @@ bool GmmFitOptions::isValid(std::string* error) const {
   if (!(regularization >= 0.0)) return fail("GmmFitOptions.regularization must be >= 0");
   if (!(min_variance >= 0.0)) return fail("GmmFitOptions.min_variance must be >= 0");
   if (kmeans_iterations < 0) return fail("GmmFitOptions.kmeans_iterations must be >= 0");
+  if (threads < 1) return fail("GmmFitOptions.threads must be >= 1");
   return true;
 }
 
@@ -30,6 +35,81 @@ double logSumExp(const Eigen::Ref<const Eigen::VectorXd>& a) {
   if (!std::isfinite(m)) return m;
   return m + std::log((a.array() - m).exp().sum());
 }
+// A fixed team of threads for EM's phases: run(count, fn) calls fn(thread, i) for every i in
+// [0, count), thread t taking the t-th contiguous share, and returns when all are done. The
+// calling thread is thread 0. Each phase's results go to per-index slots, so the split does not
+// change a value.
+class Team {
+ public:
+  explicit Team(int threads) : size_(std::max(1, threads)) {
+    for (int t = 1; t < size_; ++t) workers_.emplace_back([this, t] { loop(t); });
+  }
+  ~Team() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      stop_ = true;
+      ++generation_;
+    }
+    start_.notify_all();
+    for (auto& w : workers_) w.join();
+  }
+  Team(const Team&) = delete;
+  Team& operator=(const Team&) = delete;
+  int size() const { return size_; }
+
+  void run(int count, const std::function<void(int, int)>& fn) {
+    if (size_ == 1 || count <= 1) {
+      for (int i = 0; i < count; ++i) fn(0, i);
+      return;
+    }
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      fn_ = &fn;
+      count_ = count;
+      pending_ = size_ - 1;
+      ++generation_;
+    }
+    start_.notify_all();
+    share(0);
+    std::unique_lock<std::mutex> lock(mu_);
+    done_.wait(lock, [this] { return pending_ == 0; });
+    fn_ = nullptr;
+  }
+
+ private:
+  void share(int t) {
+    const int lo = static_cast<int>(static_cast<long>(count_) * t / size_);
+    const int hi = static_cast<int>(static_cast<long>(count_) * (t + 1) / size_);
+    for (int i = lo; i < hi; ++i) (*fn_)(t, i);
+  }
+  void loop(int t) {
+    long seen = 0;
+    for (;;) {
+      {
+        std::unique_lock<std::mutex> lock(mu_);
+        start_.wait(lock, [&] { return generation_ != seen; });
+        seen = generation_;
+        if (stop_) return;
+      }
+      share(t);
+      bool last;
+      {
+        std::lock_guard<std::mutex> lock(mu_);
+        last = --pending_ == 0;
+      }
+      if (last) done_.notify_one();
+    }
+  }
+
+  int size_;
+  std::vector<std::thread> workers_;
+  std::mutex mu_;
+  std::condition_variable start_, done_;
+  const std::function<void(int, int)>* fn_ = nullptr;
+  int count_ = 0, pending_ = 0;
+  long generation_ = 0;
+  bool stop_ = false;
+};
 }  // namespace
 
 Gmm::Gmm(std::vector<Component> components) : components_(std::move(components)) {
@@ -165,28 +245,34 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
   }
 
   std::vector<Component> comps(K);
-  // Scratch reused across iterations: fresh D x M buffers per call cost page faults.
-  Eigen::MatrixXd centred(d, m), weighted(d, m);
-  auto mstep = [&]() {
-    const Eigen::VectorXd nk = resp.rowwise().sum();
-    for (int k = 0; k < K; ++k) {
-      Component& c = comps[k];
-      if (nk[k] < 1e-10) {
-        // An empty component: restart it on the whole data with a tiny prior rather than NaN.
-        c.prior = 1e-6;
-        c.mean = data_mean;
-        c.covariance = data_var.asDiagonal();
-        c.covariance.diagonal() += reg;
-        continue;
-      }
-      c.prior = nk[k] / m;
-      c.mean = data * resp.row(k).transpose() / nk[k];
-      centred = data.colwise() - c.mean;
-      weighted = centred.array().rowwise() * resp.row(k).array();
-      c.covariance.noalias() = weighted * centred.transpose();
-      c.covariance /= nk[k];
+  // Components (E- and M-step) and samples (the normalisation) are split over the team; each
+  // thread has its own D x M scratch, reused across iterations (fresh buffers per call cost page
+  // faults).
+  Team team(std::min(options.threads, std::max(1, std::min(K, m / 64))));
+  std::vector<Eigen::MatrixXd> centred(team.size(), Eigen::MatrixXd(d, m));
+  std::vector<Eigen::MatrixXd> weighted(team.size(), Eigen::MatrixXd(d, m));
+  Eigen::VectorXd nk(K);
+  const std::function<void(int, int)> mstep_one = [&](int t, int k) {
+    Component& c = comps[k];
+    if (nk[k] < 1e-10) {
+      // An empty component: restart it on the whole data with a tiny prior rather than NaN.
+      c.prior = 1e-6;
+      c.mean = data_mean;
+      c.covariance = data_var.asDiagonal();
       c.covariance.diagonal() += reg;
+      return;
     }
+    c.prior = nk[k] / m;
+    c.mean = data * resp.row(k).transpose() / nk[k];
+    centred[t] = data.colwise() - c.mean;
+    weighted[t] = centred[t].array().rowwise() * resp.row(k).array();
+    c.covariance.noalias() = weighted[t] * centred[t].transpose();
+    c.covariance /= nk[k];
+    c.covariance.diagonal() += reg;
+  };
+  auto mstep = [&]() {
+    nk = resp.rowwise().sum();
+    team.run(K, mstep_one);
     double total = 0.0;
     for (auto& c : comps) total += c.prior;
     for (auto& c : comps) c.prior /= total;
@@ -197,21 +283,32 @@ Gmm Gmm::fit(const Eigen::Ref<const Eigen::MatrixXd>& data, const GmmFitOptions&
   Gmm model(comps);
   double prev = -std::numeric_limits<double>::infinity();
   Eigen::MatrixXd logp(K, m);
-  for (int it = 0; it < options.max_iterations; ++it) {
-    // E-step with log-sum-exp, batched per component; the log-likelihood of the current model
-    // comes for free.
+  Eigen::VectorXd lse(m);
+  // E-step with log-sum-exp, batched per component, then each sample's normalisation; the
+  // log-likelihood of the current model comes for free. Split by samples: thread t takes the
+  // t-th contiguous share of the columns (each column's values do not depend on the split), so
+  // the E-step needs no barrier of its own.
+  const int shares = team.size();
+  const std::function<void(int, int)> estep = [&](int t, int share) {
+    const int lo = static_cast<int>(static_cast<long>(m) * share / shares);
+    const int hi = static_cast<int>(static_cast<long>(m) * (share + 1) / shares);
+    auto cen = centred[t].leftCols(hi - lo);
     for (int k = 0; k < K; ++k) {
-      centred = data.colwise() - model.components_[k].mean;
-      model.chol_[k].matrixL().solveInPlace(centred);
-      logp.row(k) = (model.log_norm_[k] - 0.5 * centred.colwise().squaredNorm().array()).matrix();
+      cen = data.middleCols(lo, hi - lo).colwise() - model.components_[k].mean;
+      model.chol_[k].matrixL().solveInPlace(cen);
+      logp.row(k).segment(lo, hi - lo) =
+          (model.log_norm_[k] - 0.5 * cen.colwise().squaredNorm().array()).matrix();
     }
-    double ll = 0.0;
-    for (int j = 0; j < m; ++j) {
-      const double lse = logSumExp(logp.col(j));
-      ll += lse;
+    for (int j = lo; j < hi; ++j) {
+      lse[j] = logSumExp(logp.col(j));
       // Clamped so far-away samples give 0-ish weights, not denormals (which slow EM ~10x).
-      resp.col(j) = (logp.col(j).array() - lse).max(-700.0).exp();
+      resp.col(j) = (logp.col(j).array() - lse[j]).max(-700.0).exp();
     }
+  };
+  for (int it = 0; it < options.max_iterations; ++it) {
+    team.run(shares, estep);
+    double ll = 0.0;
+    for (int j = 0; j < m; ++j) ll += lse[j];  // in sample order, as one thread would
     rep.log_likelihood.push_back(ll);
     rep.iterations = it + 1;
     if (std::isfinite(prev) && (ll - prev) <= options.tolerance * m) {

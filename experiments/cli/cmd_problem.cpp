@@ -220,8 +220,10 @@ void registerProblemCommands(CLI::App& app) {
     sub->add_option("--trajectory-dir", a->trajectory_dir,
                     "Write each rollout's trajectory CSV there as traj_<line>.csv");
     addCommand(app, sub, [a]() {
-      const ProblemSetup setup =
+      ProblemSetup setup =
           a->problem_file.empty() ? a->problem.toSetup() : setupFromDescription(a->problem_file);
+      // The workers also share the model's EM (the same model for any count).
+      setup.default_model.fit.threads = a->jobs;
       const ResolvedProblem rp = resolveProblem(setup);
       evaluateStream(*rp.problem, a->jobs, a->trajectory_dir);
     });

@@ -296,6 +296,37 @@ TEST(GmmFit, IsDeterministic) {
   }
 }
 
+// The threaded EM is the one-thread EM bit for bit: every iteration's log-likelihood and the
+// final parameters, for thread counts that do and do not divide K and the sample blocks, with
+// both initialisations (the sample count, 1,000, is not a multiple of the 64-sample block).
+TEST(GmmFit, ThreadsGiveTheSameFitBitForBit) {
+  const Eigen::MatrixXd data = sample(knownMixture(), 1000, 9);
+  for (const GmmInit init : {GmmInit::kTimeSlices, GmmInit::kKMeans}) {
+    GmmFitOptions opt;
+    opt.components = 5;
+    opt.init = init;
+    GmmFitReport one_rep;
+    const Gmm one = Gmm::fit(data, opt, &one_rep);
+    for (const int threads : {2, 3, 8}) {
+      opt.threads = threads;
+      GmmFitReport rep;
+      const Gmm g = Gmm::fit(data, opt, &rep);
+      EXPECT_EQ(rep.iterations, one_rep.iterations) << threads;
+      EXPECT_EQ(rep.log_likelihood, one_rep.log_likelihood) << threads;
+      for (int k = 0; k < 5; ++k) {
+        EXPECT_EQ(g.component(k).prior, one.component(k).prior) << threads << " " << k;
+        EXPECT_EQ(g.component(k).mean, one.component(k).mean) << threads << " " << k;
+        EXPECT_EQ(g.component(k).covariance, one.component(k).covariance) << threads << " " << k;
+      }
+    }
+  }
+  GmmFitOptions bad;
+  bad.threads = 0;
+  std::string why;
+  EXPECT_FALSE(bad.isValid(&why));
+  EXPECT_THAT(why, HasSubstr("threads"));
+}
+
 TEST(Gmm, BicIsMinusTwoLogLikelihoodPlusParametersTimesLogM) {
   const auto truth = knownMixture();
   const Eigen::MatrixXd data = sample(truth, 700, 9);

@@ -27,6 +27,9 @@ struct GmmFitOptions {
   /// zero variance in the data still gives invertible covariances.
   double min_variance = 1e-10;
   int kmeans_iterations = 50;  ///< Lloyd iterations for GmmInit::kKMeans
+  /// Threads for EM's E- and M-steps (split by component and by sample; >= 1). The fit is bit
+  /// for bit the same for any count: every sum keeps its order.
+  int threads = 1;
 
   bool isValid(std::string* error) const;
 };
