@@ -154,6 +154,12 @@ class SceneContactWorkspace final : public ContactWorkspace {
   ContactCounters counters;
 };
 
+// dst = q for a posture of the workspace's size (checked by the step): a plain copy, without
+// Eigen's resize check and dispatch, on the certified step's path.
+inline void copyPosture(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd& dst) {
+  std::copy_n(q.data(), dst.size(), dst.data());
+}
+
 bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
   for (int j = 0; j < a.size(); ++j)
     if (a[j] != b[j]) return false;
@@ -515,7 +521,7 @@ class Stepper {
 
   void endFree(const Eigen::Ref<const Eigen::VectorXd>& q) {
     ws_.end_free = true;
-    ws_.end_q = q;
+    copyPosture(q, ws_.end_q);
     ws_.resting = false;
   }
 
@@ -598,7 +604,7 @@ double SceneContactModel::step(ContactWorkspace& base,
     if (free) {
       ++ws.counters.certified;
       st.endFree(to);
-      ws.last_to = to;
+      copyPosture(to, ws.last_to);
       ws.last_s = s_to;
       ws.have_last = ws.normalised;
       if (at_to >= options_.exact_band) {
