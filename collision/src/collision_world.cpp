@@ -41,6 +41,8 @@ bool CollisionWorldOptions::isValid(std::string* error) const {
     return fail("CollisionWorldOptions.distance_tolerance must be in (0, 1e-3) m");
   if (!(cull_margin >= 0.0 && std::isfinite(cull_margin)))
     return fail("CollisionWorldOptions.cull_margin must be >= 0 m");
+  if (!(broad_phase_radius >= 0.0 && std::isfinite(broad_phase_radius)))
+    return fail("CollisionWorldOptions.broad_phase_radius must be >= 0 m");
   return true;
 }
 
@@ -367,7 +369,15 @@ struct CollisionWorkspace::Impl {
         b(world->links.size()),
         ready(world->links.size(), 0),
         prepared_q(world->arm.dof()),
-        bounds(world->obs.size()) {
+        bounds(world->obs.size()),
+        all(world->obs.size()),
+        near(world->links.size() * world->obs.size()),
+        near_count(world->links.size(), 0),
+        far_min(world->links.size(), kInf),
+        far_arg(world->links.size(), -1),
+        part_valid(world->links.size(), 0),
+        part_q(world->links.size() * static_cast<size_t>(world->arm.dof())) {
+    for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
     for (const auto& l : world->links)
       links.push_back(std::make_unique<fcl::CollisionObjectd>(l.geometry));
     dreq.enable_nearest_points = true;
@@ -569,12 +579,92 @@ struct CollisionWorkspace::Impl {
     return fcl::collide(links[sp.first].get(), links[sp.second].get(), creq, cres) > 0;
   }
 
+  // ---- broad phase (see the header's "Culling") ----
+  // Link i's partition: the obstacles whose cheap bound at posture part_q(i) was at most the
+  // radius it was made with ("near", in index order), and the smallest bound over the others
+  // ("far"). Bounds of every pair of link i at the prepared posture go to `bounds`.
+  void rebuild(int i, double radius) {
+    const int m = static_cast<int>(world->obs.size()), n = static_cast<int>(prepared_q.size());
+    ++rebuilds;
+    pairs += m;
+    int* list = near.data() + static_cast<size_t>(i) * m;
+    int count = 0;
+    double fmin = kInf;
+    int farg = -1;
+    for (int j = 0; j < m; ++j) {
+      bounds[j] = world->cheapBound(i, j, a[i], b[i]);
+      if (!(bounds[j] > radius)) {  // (a NaN bound stays near: it is looked at every time)
+        list[count++] = j;
+      } else if (bounds[j] < fmin) {
+        fmin = bounds[j];
+        farg = j;
+      }
+    }
+    near_count[i] = count;
+    far_min[i] = fmin;
+    far_arg[i] = farg;
+    std::copy(prepared_q.data(), prepared_q.data() + n, part_q.data() + static_cast<size_t>(i) * n);
+    part_valid[i] = 1;
+  }
+
+  // A lower bound on link i's signed distance to every far obstacle at the prepared posture:
+  // the far obstacles' smallest bound at the partition's posture, less the lever-arm bound on
+  // how far the link's points have moved since (-inf without a partition, +inf without far
+  // obstacles).
+  double farBound(int i) const {
+    if (!part_valid[i]) return -kInf;
+    if (far_arg[i] < 0) return kInf;
+    const int n = static_cast<int>(prepared_q.size());
+    const double* p = part_q.data() + static_cast<size_t>(i) * n;
+    double disp = 0.0;
+    for (int j = 0; j < n; ++j) disp += world->lever(i, j) * std::abs(prepared_q[j] - p[j]);
+    return far_min[i] - disp;
+  }
+
+  // The obstacles link i must look at for a query that far obstacles cannot affect when their
+  // signed distances are all >= `need`: its near list when the partition proves that (`far` is
+  // then the proof's bound, `far_j` its obstacle), every obstacle otherwise (far = +inf). A
+  // partition that cannot prove it is rebuilt at the prepared posture first, with radius
+  // `radius`; `fresh` then says that `bounds` holds every pair's bound at this posture.
+  struct Candidates {
+    const int* list;
+    int count;
+    bool fresh;
+    double far;
+    int far_j;
+  };
+  Candidates candidates(int i, double need, double radius) {
+    const int m = static_cast<int>(world->obs.size());
+    Candidates c{all.data(), m, false, kInf, -1};
+    double lb = farBound(i);
+    if (!(lb >= need)) {
+      rebuild(i, radius);
+      c.fresh = true;
+      lb = far_arg[i] < 0 ? kInf : far_min[i];
+    }
+    if (lb >= need) {
+      c.list = near.data() + static_cast<size_t>(i) * m;
+      c.count = near_count[i];
+      c.far = lb;
+      c.far_j = far_arg[i];
+      if (!c.fresh) {
+        pairs += c.count;
+        skips += m - c.count;
+      }
+    } else if (!c.fresh) {
+      pairs += m;
+    }
+    return c;
+  }
+
   // Link i's smallest value over the obstacles: exact for pairs whose bound is below `horizon`
   // (from FCL, or from an exact closed form when `closed_form`), the bound otherwise; pairs
   // whose bound cannot beat the best so far are skipped. Ties go to the lower obstacle index,
-  // with or without culling.
-  double linkBest(int i, double horizon, bool depth, bool cull, bool closed_form, int* best_j,
-                  Eigen::Vector3d* p_link, Eigen::Vector3d* p_obs) {
+  // with or without culling. With `broad` (and cull), only the near obstacles of link i's
+  // partition are looked at when the far ones are provably at least `horizon` + cull_margin
+  // away; their lower bound then joins the minimum (so it only matters above the horizon).
+  double linkBest(int i, double horizon, bool depth, bool cull, bool closed_form, bool broad,
+                  int* best_j, Eigen::Vector3d* p_link, Eigen::Vector3d* p_obs) {
     const int m = static_cast<int>(world->obs.size());
     double best = kInf;
     int bj = -1;
@@ -590,29 +680,47 @@ struct CollisionWorkspace::Impl {
     auto exact = [&](int j) {
       take(pairDistance(i, j, depth, p_link ? &pl : nullptr, p_obs ? &po : nullptr), j, true);
     };
-    pairs += m;
     if (!cull) {
+      pairs += m;
       for (int j = 0; j < m; ++j) exact(j);
     } else if (m > 0) {
-      int first = 0;
-      for (int j = 0; j < m; ++j) {
-        bounds[j] = world->cheapBound(i, j, a[i], b[i]);
-        if (bounds[j] < bounds[first]) first = j;
-      }
       const double margin = world->options.cull_margin;
-      auto consider = [&](int j) {
-        if (bounds[j] > best + margin) return;                       // cannot beat or tie the best
-        if (bounds[j] >= horizon) return take(bounds[j], j, false);  // far: the bound will do
-        const CollisionWorld::Impl::ClosedForm cf = world->closedForm(i, j, a[i], b[i], bounds[j]);
-        if (cf.value > best + margin) return;
-        if (cf.value >= horizon) return take(cf.value, j, false);
-        if (closed_form && cf.exact) return take(cf.value, j, false);
-        if (closed_form && cf.overlap && !depth) return take(-kInf, j, false);
-        exact(j);
-      };
-      consider(first);
-      for (int j = 0; j < m; ++j)
-        if (j != first) consider(j);
+      Candidates c{all.data(), m, false, kInf, -1};
+      if (broad) {
+        const double need = std::max(horizon, 0.0) + margin;
+        c = candidates(i, need,
+                       world->options.broad_phase_radius + (std::isfinite(need) ? need : margin));
+      } else {
+        pairs += m;
+      }
+      if (c.count > 0) {
+        int first = c.list[0];
+        for (int k = 0; k < c.count; ++k) {
+          const int j = c.list[k];
+          if (!c.fresh) bounds[j] = world->cheapBound(i, j, a[i], b[i]);
+          if (bounds[j] < bounds[first]) first = j;
+        }
+        auto consider = [&](int j) {
+          if (bounds[j] > best + margin) return;  // cannot beat or tie the best
+          if (bounds[j] >= horizon) return take(bounds[j], j, false);  // far: the bound will do
+          const CollisionWorld::Impl::ClosedForm cf =
+              world->closedForm(i, j, a[i], b[i], bounds[j]);
+          if (cf.value > best + margin) return;
+          if (cf.value >= horizon) return take(cf.value, j, false);
+          if (closed_form && cf.exact) return take(cf.value, j, false);
+          if (closed_form && cf.overlap && !depth) return take(-kInf, j, false);
+          exact(j);
+        };
+        consider(first);
+        for (int k = 0; k < c.count; ++k)
+          if (c.list[k] != first) consider(c.list[k]);
+      }
+      // The far obstacles' bound is >= horizon + cull_margin: it can only be the minimum above
+      // the horizon, where a bound is all that is asked.
+      if (c.far < best) {
+        best = c.far;
+        bj = c.far_j;
+      }
     }
     if (best_j) *best_j = bj;
     return best;
@@ -626,12 +734,22 @@ struct CollisionWorkspace::Impl {
   Eigen::VectorXd prepared_q;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> links;
   Eigen::VectorXd bounds;  // one link's bound per obstacle
+  // The broad phase: per link, its partition (see rebuild).
+  std::vector<int> all;          // 0, 1, ..., obstacles - 1
+  std::vector<int> near;         // links x obstacles: link i's near list in row i, in index order
+  std::vector<int> near_count;   // per link: the length of its near list
+  std::vector<double> far_min;   // per link: the far obstacles' smallest bound (+inf: none)
+  std::vector<int> far_arg;      // per link: that obstacle, -1 when none is far
+  std::vector<char> part_valid;  // per link: it has a partition
+  std::vector<double> part_q;    // links x joints: link i's partition posture in row i
   fcl::DistanceRequestd dreq, dreq_signed;
   fcl::DistanceResultd dres;
   fcl::CollisionRequestd creq, creq_contact;
   fcl::CollisionResultd cres;
   long narrow = 0;
   long pairs = 0;
+  long skips = 0;     // pairs the broad phase settled without looking at them
+  long rebuilds = 0;  // partitions made
 };
 
 CollisionWorkspace::CollisionWorkspace(const CollisionWorld& world)
@@ -641,6 +759,8 @@ CollisionWorkspace::CollisionWorkspace(CollisionWorkspace&&) noexcept = default;
 CollisionWorkspace& CollisionWorkspace::operator=(CollisionWorkspace&&) noexcept = default;
 long CollisionWorkspace::narrowPhaseCalls() const { return impl_->narrow; }
 long CollisionWorkspace::pairTests() const { return impl_->pairs; }
+long CollisionWorkspace::broadPhaseSkips() const { return impl_->skips; }
+long CollisionWorkspace::broadPhaseRebuilds() const { return impl_->rebuilds; }
 
 // ---- queries -----------------------------------------------------------------------------
 
@@ -657,18 +777,26 @@ bool CollisionWorld::collides(const Eigen::Ref<const Eigen::VectorXd>& q, Collis
   w.prepare(q);
   const int nl = linkCount(), m = obstacleCount();
   const double margin = impl_->options.cull_margin;
-  for (int i = 0; i < nl; ++i) {
-    for (int j = 0; j < m; ++j) {
-      ++w.pairs;
-      if (options.cull) {
-        const double cheap = impl_->cheapBound(i, j, w.a[i], w.b[i]);
-        if (cheap > margin) continue;
-        const Impl::ClosedForm cf = impl_->closedForm(i, j, w.a[i], w.b[i], cheap);
-        if (cf.value > margin) continue;
-        // Decided in closed form unless within the margin of touching.
-        if (options.closed_form && ((cf.exact && cf.value < -margin) || (!cf.exact && cf.overlap)))
-          return true;
-      }
+  for (int i = 0; i < nl && m > 0; ++i) {
+    if (!options.cull) {
+      w.pairs += m;
+      for (int j = 0; j < m; ++j)
+        if (w.pairCollides(i, j)) return true;
+      continue;
+    }
+    // Far obstacles more than the margin away cannot touch (and after a rebuild, the far ones'
+    // bounds exceed the radius, which is above the margin): only the near list is looked at.
+    const CollisionWorkspace::Impl::Candidates c =
+        w.candidates(i, std::nextafter(margin, kInf), impl_->options.broad_phase_radius + margin);
+    for (int k = 0; k < c.count; ++k) {
+      const int j = c.list[k];
+      const double cheap = c.fresh ? w.bounds[j] : impl_->cheapBound(i, j, w.a[i], w.b[i]);
+      if (cheap > margin) continue;
+      const Impl::ClosedForm cf = impl_->closedForm(i, j, w.a[i], w.b[i], cheap);
+      if (cf.value > margin) continue;
+      // Decided in closed form unless within the margin of touching.
+      if (options.closed_form && ((cf.exact && cf.value < -margin) || (!cf.exact && cf.overlap)))
+        return true;
       if (w.pairCollides(i, j)) return true;
     }
   }
@@ -696,8 +824,8 @@ void CollisionWorld::distance(const Eigen::Ref<const Eigen::VectorXd>& q, Collis
     ld.b = w.b[i];
     ld.radius = link.radius;
     ld.point_on_link = ld.point_on_obstacle = w.a[i];
-    ld.distance = w.linkBest(i, kInf, true, options.cull, false, &ld.obstacle, &ld.point_on_link,
-                             &ld.point_on_obstacle);
+    ld.distance = w.linkBest(i, kInf, true, options.cull, false, false, &ld.obstacle,
+                             &ld.point_on_link, &ld.point_on_obstacle);
     ld.obstacle_name = ld.obstacle >= 0 ? std::string_view(impl_->obstacles[ld.obstacle].name)
                                         : std::string_view();
     if (ld.distance < out.distance) {
@@ -820,7 +948,7 @@ void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q
   for (int i = 0; i < nc; ++i) {
     if (bounds[i] >= horizon) continue;
     bounds[i] =
-        i < nl ? w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form,
+        i < nl ? w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form, true,
                             nullptr, nullptr, nullptr)
                : w.selfBest(i - nl, horizon, penetration_depth, options.cull, options.closed_form);
   }

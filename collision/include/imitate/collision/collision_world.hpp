@@ -47,6 +47,10 @@ struct CollisionWorldOptions {
   /// A pair is culled only when its lower bound beats the test by this much [m]: more than
   /// FCL's own error, so culling cannot change an answer.
   double cull_margin = 1e-5;
+  /// The broad phase's partition radius [m]: a link's partition (see "Culling" above) calls an
+  /// obstacle near when its cheap bound is at most this (plus the query's horizon or margin).
+  /// Larger: longer-lived partitions with longer near lists. Never changes an answer.
+  double broad_phase_radius = 0.05;
   bool isValid(std::string* error) const;
 };
 
@@ -108,8 +112,15 @@ class CollisionWorkspace {
 
   /// Total FCL narrow-phase calls (distance and collide) made with this workspace.
   long narrowPhaseCalls() const;
-  /// Link-obstacle pairs looked at so far (culled or not).
+  /// Link-obstacle pairs looked at so far (culled or not): pairs whose bound was computed, or
+  /// that went to FCL without culling. Pairs the broad phase skipped are not counted here.
   long pairTests() const;
+  /// Link-obstacle pairs the broad phase settled without looking at them (far obstacles of a
+  /// link's partition, see "Culling" above), over all cull-on collides(), linkClearances() and
+  /// refineClearances() queries made with this workspace.
+  long broadPhaseSkips() const;
+  /// Link partitions the broad phase (re)made so far: each costs one bound per obstacle.
+  long broadPhaseRebuilds() const;
 
   struct Impl;
 
