@@ -371,12 +371,15 @@ struct CollisionWorkspace::Impl {
         prepared_q(world->arm.dof()),
         bounds(world->obs.size()),
         all(world->obs.size()),
-        near(world->links.size() * world->obs.size()),
-        near_count(world->links.size(), 0),
-        far_min(world->links.size(), kInf),
-        far_arg(world->links.size(), -1),
-        part_valid(world->links.size(), 0),
-        part_q(world->links.size() * static_cast<size_t>(world->arm.dof())) {
+        near(world->links.size() * kSlots * world->obs.size()),
+        near_count(world->links.size() * kSlots, 0),
+        far_min(world->links.size() * kSlots, kInf),
+        far_arg(world->links.size() * kSlots, -1),
+        part_valid(world->links.size() * kSlots, 0),
+        part_q(world->links.size() * kSlots * world->arm.dof()),
+        part_lever(world->links.size() * kSlots * world->arm.dof()),
+        current(world->links.size(), 0),
+        victim(world->links.size(), 0) {
     for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
     for (const auto& l : world->links)
       links.push_back(std::make_unique<fcl::CollisionObjectd>(l.geometry));
@@ -580,14 +583,19 @@ struct CollisionWorkspace::Impl {
   }
 
   // ---- broad phase (see the header's "Culling") ----
-  // Link i's partition: the obstacles whose cheap bound at posture part_q(i) was at most the
-  // radius it was made with ("near", in index order), and the smallest bound over the others
-  // ("far"). Bounds of every pair of link i at the prepared posture go to `bounds`.
-  void rebuild(int i, double radius) {
+  // Each link keeps kSlots partitions, made at different postures (a rollout from the same start
+  // passes the same places again). Partition k (k = link * kSlots + slot): the obstacles whose
+  // cheap bound at posture part_q(k) was at most the radius it was made with ("near", in index
+  // order), and the smallest bound over the others ("far").
+  static constexpr int kSlots = 8;
+
+  // Makes partition k of link i at the prepared posture; the bounds of every pair of link i go
+  // to `bounds`.
+  void rebuild(int i, int k, double radius) {
     const int m = static_cast<int>(world->obs.size()), n = static_cast<int>(prepared_q.size());
     ++rebuilds;
     pairs += m;
-    int* list = near.data() + static_cast<size_t>(i) * m;
+    int* list = near.data() + static_cast<size_t>(k) * m;
     int count = 0;
     double fmin = kInf;
     int farg = -1;
@@ -600,32 +608,63 @@ struct CollisionWorkspace::Impl {
         farg = j;
       }
     }
-    near_count[i] = count;
-    far_min[i] = fmin;
-    far_arg[i] = farg;
-    std::copy(prepared_q.data(), prepared_q.data() + n, part_q.data() + static_cast<size_t>(i) * n);
-    part_valid[i] = 1;
+    near_count[k] = count;
+    far_min[k] = fmin;
+    far_arg[k] = farg;
+    std::copy(prepared_q.data(), prepared_q.data() + n, part_q.data() + static_cast<size_t>(k) * n);
+    // Link i's row of CollisionWorld::postureLevers at this posture (the same arithmetic).
+    double* row = part_lever.data() + static_cast<size_t>(k) * n;
+    const CollisionWorld::Impl::Link& l = world->links[i];
+    const int moving = std::min(l.body, n - 1) + 1;  // the joints that move the link
+    const double extra = l.general ? l.radius : 0.0;
+    for (int j = 0; j < n; ++j) {
+      const JointSpec& joint = world->arm.joints()[j];
+      if (j >= moving) {
+        row[j] = 0.0;
+      } else if (joint.type == JointType::kPrismatic) {
+        row[j] = 1.0;
+      } else {
+        const Eigen::Vector3d origin = arm.frames[j].translation();
+        const Eigen::Vector3d axis = arm.frames[j].linear() * joint.axis;
+        const Eigen::Vector3d da = a[i] - origin, db = b[i] - origin;
+        const double pa = da.dot(axis), pb = db.dot(axis);
+        row[j] =
+            std::sqrt(std::max({da.squaredNorm() - pa * pa, db.squaredNorm() - pb * pb, 0.0})) +
+            extra;
+      }
+    }
+    part_valid[k] = 1;
   }
 
-  // A lower bound on link i's signed distance to every far obstacle at the prepared posture:
-  // the far obstacles' smallest bound at the partition's posture, less the lever-arm bound on
-  // how far the link's points have moved since (-inf without a partition, +inf without far
+  // A lower bound on link i's signed distance to every far obstacle of its partition k at the
+  // prepared posture: the far obstacles' smallest bound at the partition's posture, less a bound
+  // on how far the link's points have moved since: the smaller of the lever-arm bound
+  // (leverArms) and the posture bound at the partition's posture (postureLevers), both valid
+  // for the straight move between the two postures (-inf without a partition, +inf without far
   // obstacles).
-  double farBound(int i) const {
-    if (!part_valid[i]) return -kInf;
-    if (far_arg[i] < 0) return kInf;
+  double farBound(int i, int k) const {
+    if (!part_valid[k]) return -kInf;
+    if (far_arg[k] < 0) return kInf;
     const int n = static_cast<int>(prepared_q.size());
-    const double* p = part_q.data() + static_cast<size_t>(i) * n;
-    double disp = 0.0;
-    for (int j = 0; j < n; ++j) disp += world->lever(i, j) * std::abs(prepared_q[j] - p[j]);
-    return far_min[i] - disp;
+    const double* p = part_q.data() + static_cast<size_t>(k) * n;
+    const double* r = part_lever.data() + static_cast<size_t>(k) * n;
+    double plain = 0.0, first = 0.0, second = 0.0, prefix = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double move = std::abs(prepared_q[j] - p[j]), lever = world->lever(i, j);
+      plain += lever * move;
+      first += r[j] * move;
+      second += lever * move * prefix;  // joints before j move the axis of j with the point
+      prefix += move;
+    }
+    return far_min[k] - std::min(plain, first + second);
   }
 
   // The obstacles link i must look at for a query that far obstacles cannot affect when their
-  // signed distances are all >= `need`: its near list when the partition proves that (`far` is
-  // then the proof's bound, `far_j` its obstacle), every obstacle otherwise (far = +inf). A
-  // partition that cannot prove it is rebuilt at the prepared posture first, with radius
-  // `radius`; `fresh` then says that `bounds` holds every pair's bound at this posture.
+  // signed distances are all >= `need`: the near list of a partition that proves that (`far`
+  // is then the proof's bound, `far_j` its obstacle), every obstacle otherwise (far = +inf).
+  // The partition used last is tried first, then the link's others; when none proves it, one
+  // is remade at the prepared posture, with radius `radius` (`fresh` then says that `bounds`
+  // holds every pair's bound at this posture).
   struct Candidates {
     const int* list;
     int count;
@@ -636,17 +675,30 @@ struct CollisionWorkspace::Impl {
   Candidates candidates(int i, double need, double radius) {
     const int m = static_cast<int>(world->obs.size());
     Candidates c{all.data(), m, false, kInf, -1};
-    double lb = farBound(i);
-    if (!(lb >= need)) {
-      rebuild(i, radius);
-      c.fresh = true;
-      lb = far_arg[i] < 0 ? kInf : far_min[i];
+    const int base = i * kSlots;
+    int k = base + current[i];
+    double lb = farBound(i, k);
+    for (int s = 0; s < kSlots && !(lb >= need); ++s) {
+      if (base + s == k || !part_valid[base + s]) continue;
+      const double other = farBound(i, base + s);
+      if (other >= need) {
+        k = base + s;
+        lb = other;
+      }
     }
+    if (!(lb >= need)) {
+      k = base + victim[i];
+      victim[i] = (victim[i] + 1) % kSlots;
+      rebuild(i, k, radius);
+      c.fresh = true;
+      lb = far_arg[k] < 0 ? kInf : far_min[k];
+    }
+    current[i] = k - base;
     if (lb >= need) {
-      c.list = near.data() + static_cast<size_t>(i) * m;
-      c.count = near_count[i];
+      c.list = near.data() + static_cast<size_t>(k) * m;
+      c.count = near_count[k];
       c.far = lb;
-      c.far_j = far_arg[i];
+      c.far_j = far_arg[k];
       if (!c.fresh) {
         pairs += c.count;
         skips += m - c.count;
@@ -734,14 +786,18 @@ struct CollisionWorkspace::Impl {
   Eigen::VectorXd prepared_q;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> links;
   Eigen::VectorXd bounds;  // one link's bound per obstacle
-  // The broad phase: per link, its partition (see rebuild).
-  std::vector<int> all;          // 0, 1, ..., obstacles - 1
-  std::vector<int> near;         // links x obstacles: link i's near list in row i, in index order
-  std::vector<int> near_count;   // per link: the length of its near list
-  std::vector<double> far_min;   // per link: the far obstacles' smallest bound (+inf: none)
-  std::vector<int> far_arg;      // per link: that obstacle, -1 when none is far
-  std::vector<char> part_valid;  // per link: it has a partition
-  std::vector<double> part_q;    // links x joints: link i's partition posture in row i
+  // The broad phase: kSlots partitions per link (partition k = link * kSlots + slot, see
+  // rebuild).
+  std::vector<int> all;            // 0, 1, ..., obstacles - 1
+  std::vector<int> near;           // partitions x obstacles: k's near list in row k, by index
+  std::vector<int> near_count;     // per partition: the length of its near list
+  std::vector<double> far_min;     // per partition: the far obstacles' smallest bound
+  std::vector<int> far_arg;        // per partition: that obstacle, -1 when none is far
+  std::vector<char> part_valid;    // per partition: it has been made
+  std::vector<double> part_q;      // partitions x joints: k's posture in row k
+  std::vector<double> part_lever;  // partitions x joints: k's postureLevers row there
+  std::vector<int> current;        // per link: the slot used last
+  std::vector<int> victim;         // per link: the slot remade next (round robin)
   fcl::DistanceRequestd dreq, dreq_signed;
   fcl::DistanceResultd dres;
   fcl::CollisionRequestd creq, creq_contact;

@@ -50,7 +50,7 @@ struct CollisionWorldOptions {
   /// The broad phase's partition radius [m]: a link's partition (see "Culling" above) calls an
   /// obstacle near when its cheap bound is at most this (plus the query's horizon or margin).
   /// Larger: longer-lived partitions with longer near lists. Never changes an answer.
-  double broad_phase_radius = 0.05;
+  double broad_phase_radius = 0.03;
   bool isValid(std::string* error) const;
 };
 
