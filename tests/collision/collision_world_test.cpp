@@ -1,7 +1,8 @@
 // Tests of the collision world: signed distances against closed-form cases (a sphere or capsule
 // facing a box along each axis, at an edge, at a corner, in penetration; sphere and capsule
 // obstacles), culling on/off giving identical answers, the lever-arm displacement bound, the
-// linkClearances contract, and parallel queries matching serial ones bit for bit.
+// linkClearances contract, parallel queries matching serial ones bit for bit, and the broad
+// phase (per-link partitions kept across postures) against fresh and cull-off queries.
 #include "imitate/collision/collision_world.hpp"
 
 #include <gmock/gmock.h>
@@ -384,6 +385,136 @@ TEST(CollisionWorldTest, QueriesSettledInClosedFormAllocateNothing) {
   EXPECT_EQ(test::allocationCount() - before, 0);
   EXPECT_EQ(ws.narrowPhaseCalls(), narrow0);  // nothing needed FCL
   EXPECT_GT(hits, 10);
+}
+
+// The cluttered scene and 60 more small shapes around the arm, so that every link has far
+// obstacles for the broad phase to skip.
+Scene crowdedScene() {
+  Scene s = clutteredScene();
+  Rng rng(23);
+  for (int k = 0; k < 60; ++k) {
+    const Eigen::Vector3d c(rng.uniform(-0.25, 0.35), rng.uniform(-0.4, 0.25),
+                            rng.uniform(-0.35, 0.25));
+    const Eigen::Vector3d rpy(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+    const std::string name = "c" + std::to_string(k);
+    if (k % 3 == 0) {
+      s.obstacles.push_back(Obstacle::box(name, c, Eigen::Vector3d(0.01, 0.05, 0.03), rpy));
+    } else if (k % 3 == 1) {
+      s.obstacles.push_back(Obstacle::sphere(name, c, 0.015));
+    } else {
+      s.obstacles.push_back(Obstacle::capsule(name, c, 0.01, 0.04, rpy));
+    }
+  }
+  return s;
+}
+
+// Postures for the broad-phase tests: random ones in random order, then a walk of small steps
+// (0.01 rad toward a new random goal every 50 steps) that now and then jumps back to an earlier
+// posture of the walk.
+std::vector<Eigen::VectorXd> broadPhasePostures(const ArmModel& arm, int random, int walk) {
+  Rng rng(29);
+  std::vector<Eigen::VectorXd> qs;
+  for (int t = 0; t < random; ++t) qs.push_back(randomPosture(arm, rng));
+  Eigen::VectorXd q = randomPosture(arm, rng), goal = q;
+  const size_t walk0 = qs.size();
+  for (int t = 0; t < walk; ++t) {
+    if (t % 50 == 0) goal = randomPosture(arm, rng);
+    if (t % 37 == 36) {
+      q = qs[walk0 + static_cast<size_t>(rng.uniform(0.0, 1.0) * (qs.size() - walk0 - 1))];
+    } else {
+      const double dist = (goal - q).norm();
+      if (dist > 0.0) q += std::min(0.01, dist) / dist * (goal - q);
+    }
+    qs.push_back(q);
+  }
+  return qs;
+}
+
+// The broad phase (cull on: a workspace that keeps its partitions across postures) against
+// independent truth, for radii that make every obstacle far, the default, and every obstacle
+// near: below the horizon the values of a fresh workspace (bit for bit) and of cull-off FCL
+// queries (bit for bit without closed forms), above it valid lower bounds that are >= the
+// horizon; collides() as with culling off.
+TEST(CollisionWorldTest, BroadPhaseKeepsEveryAnswer) {
+  const Scene scene = crowdedScene();
+  const auto qs = broadPhasePostures(scene.arm, 60, 200);
+  for (double radius : {0.0, CollisionWorldOptions{}.broad_phase_radius, 1.0}) {
+    CollisionWorldOptions options;
+    options.broad_phase_radius = radius;
+    const CollisionWorld w(scene, options);
+    ASSERT_EQ(w.obstacleCount(), 72);
+    CollisionWorkspace ws(w), ws_off(w);
+    const int nc = w.clearanceCount();
+    Eigen::VectorXd c(nc), f(nc), off(nc), off_fast(nc);
+    int hits = 0, exact = 0, bounded = 0;
+    for (size_t t = 0; t < qs.size(); ++t) {
+      const Eigen::VectorXd& q = qs[t];
+      const bool col = w.collides(q, ws_off, {false, false});
+      ASSERT_EQ(w.collides(q, ws, {true, true}), col) << radius << " " << t;
+      ASSERT_EQ(w.collides(q, ws, {true, false}), col) << radius << " " << t;
+      hits += col;
+      // Cull off: every entry exact (FCL), whatever the horizon.
+      w.linkClearances(q, ws_off, 0.0, true, off, {false, false});
+      w.linkClearances(q, ws_off, 0.0, false, off_fast, {false, false});
+      for (double horizon : {0.0, 0.01, 0.05}) {
+        for (bool depth : {true, false}) {
+          for (bool closed_form : {true, false}) {
+            w.linkClearances(q, ws, horizon, depth, c, {true, closed_form});
+            CollisionWorkspace fresh(w);
+            w.linkClearances(q, fresh, horizon, depth, f, {true, closed_form});
+            const Eigen::VectorXd& truth = depth ? off : off_fast;
+            for (int i = 0; i < nc; ++i) {
+              if (c[i] < horizon || f[i] < horizon) {
+                ASSERT_EQ(c[i], f[i]) << radius << " " << t << " " << horizon << " " << i;
+                if (!closed_form) {
+                  ASSERT_EQ(c[i], truth[i]) << radius << " " << t << " " << i;
+                }
+                ++exact;
+              } else {
+                ASSERT_GE(c[i], horizon) << radius << " " << t << " " << i;
+                ASSERT_LE(c[i], truth[i] + 1e-5) << radius << " " << t << " " << i;  // FCL error
+                ++bounded;
+              }
+            }
+          }
+        }
+      }
+    }
+    EXPECT_GT(hits, 20) << radius;
+    EXPECT_GT(exact, 1000) << radius;
+    EXPECT_GT(bounded, 1000) << radius;
+    EXPECT_EQ(ws_off.broadPhaseSkips(), 0);  // cull off looks at every pair
+    EXPECT_EQ(ws_off.broadPhaseRebuilds(), 0);
+  }
+}
+
+// On the walk, the broad phase skips most far pairs and remakes few partitions; each skipped
+// pair is one the query did not look at.
+TEST(CollisionWorldTest, BroadPhaseSkipsFarObstacles) {
+  const CollisionWorld w(crowdedScene());
+  const auto qs = broadPhasePostures(w.arm(), 0, 2000);
+  CollisionWorkspace ws(w);
+  Eigen::VectorXd c(w.clearanceCount());
+  // Every query looks at every link (and self pair) afresh.
+  const long link_pairs = static_cast<long>(qs.size()) * w.linkCount() * w.obstacleCount();
+  const long self_pairs = static_cast<long>(qs.size()) * w.selfPairCount();
+  for (const auto& q : qs) w.linkClearances(q, ws, 0.01, true, c);
+  EXPECT_EQ(ws.pairTests() + ws.broadPhaseSkips(), link_pairs + self_pairs);
+  EXPECT_GT(ws.broadPhaseSkips(), link_pairs / 2);
+  EXPECT_LT(ws.broadPhaseRebuilds() * 10, static_cast<long>(qs.size()) * w.linkCount());
+  // collides() alone, on a fresh workspace: the same accounting.
+  CollisionWorkspace ws2(w);
+  int hits = 0;
+  for (const auto& q : qs) hits += w.collides(q, ws2);
+  EXPECT_GT(ws2.broadPhaseSkips(), 0);
+  EXPECT_GT(hits, 0);
+  // A fresh workspace skips nothing on its first query (it makes its partitions).
+  CollisionWorkspace ws3(w);
+  w.linkClearances(qs[0], ws3, 0.01, true, c);
+  EXPECT_EQ(ws3.broadPhaseSkips(), 0);
+  EXPECT_EQ(ws3.broadPhaseRebuilds(), w.linkCount());
+  EXPECT_EQ(ws3.pairTests(),
+            static_cast<long>(w.linkCount()) * w.obstacleCount() + w.selfPairCount());
 }
 
 TEST(CollisionWorldTest, MisuseThrows) {
