@@ -1,6 +1,7 @@
 // Collision costs: a distance and a collide query per posture (culling on and off), the
 // contact model's step on a walk of small DS-like steps, and whole 200-step rollouts of the
-// paper's problem with and without the contact model; obstacle counts 1, 2, 8 and 32.
+// paper's problem with and without the contact model; obstacle counts 1, 2, 8 and 32 (and 128 for
+// the rollouts).
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -17,7 +18,7 @@ namespace {
 using namespace imitate;
 
 // 0: no obstacle (the floor of the cost); 1: the plate; 2: the plate and the box (the paper scene);
-// 8 and 32: plus random shapes around the arm's workspace.
+// 8, 32 and 128: plus random shapes around the arm's workspace.
 Scene sceneWith(int obstacles) {
   Scene s = Scene::paperDefault();
   if (obstacles == 1) s.box_is_obstacle = false;
@@ -224,12 +225,12 @@ void BM_Rollout(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Rollout)
-    ->ArgsProduct({{0, 11, 22}, {0, 1, 2, 8, 32}})
+    ->ArgsProduct({{0, 11, 22}, {0, 1, 2, 8, 32, 128}})
     ->ArgNames({"start", "obstacles"})
     ->Unit(benchmark::kMicrosecond);
 
 // The experiment's mix: the 23 starts in turn, each with fresh exploration, in the paper scene
-// (obstacles 2) or without contact (0).
+// (obstacles 2), with 30 random shapes added (32), or without contact (0).
 void BM_RolloutAllStarts(benchmark::State& state) {
   const auto& f = rolloutFixture();
   const int obstacles = static_cast<int>(state.range(0));
@@ -258,7 +259,12 @@ void BM_RolloutAllStarts(benchmark::State& state) {
   state.counters["rollouts/s"] =
       benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_RolloutAllStarts)->Arg(0)->Arg(2)->ArgName("obstacles")->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_RolloutAllStarts)
+    ->Arg(0)
+    ->Arg(2)
+    ->Arg(32)
+    ->ArgName("obstacles")
+    ->Unit(benchmark::kMicrosecond);
 
 // Cost against the number of steps: the same movement (start 12, the paper scene or no contact)
 // sampled with dt = 0.04, 0.02, 0.01, 0.005 s (about 100, 200, 400, 800 steps).
