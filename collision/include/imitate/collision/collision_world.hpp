@@ -16,13 +16,32 @@
 // penetrating shapes, so it is never used), or, for two cylinders, libccd's MPR (FCL's contact
 // query).
 //
-// Culling: before any FCL call, every link-obstacle pair gets a cheap lower bound on its signed
-// distance (the link segment's box in the obstacle's frame, bounding spheres, and exact
-// segment-point and segment-segment distances for sphere and capsule obstacles), then, where it
-// is close, the exact segment-box distance. Pairs these prove irrelevant are skipped, which
-// never changes an answer (`QueryOptions::cull = false` checks that). With
+// Culling: before any FCL call, every link-obstacle pair that is looked at gets a cheap lower
+// bound on its signed distance (the link segment's box in the obstacle's frame, bounding spheres,
+// and exact segment-point and segment-segment distances for sphere and capsule obstacles), then,
+// where it is close, the exact segment-box distance. Pairs these prove irrelevant are skipped,
+// which never changes an answer (`QueryOptions::cull = false` checks that). With
 // `QueryOptions::closed_form` the closed forms also settle collides() and linkClearances()
 // where they are exact, so FCL only sees what no closed form decides.
+//
+// Broad phase (cull on, collides() and linkClearances()/refineClearances(); distance() always
+// looks at every pair): so that a query need not look at every obstacle, the workspace keeps,
+// per link, a few partitions of the obstacles, each made at some posture p: the "near" ones,
+// whose cheap bound at p was at most CollisionWorldOptions::broad_phase_radius (plus the query's
+// horizon or margin), and the smallest cheap bound over the others ("far"). At a query posture q,
+// the link's points have moved by at most d = min(lever-arm bound, posture-lever bound at p) (see
+// leverArms and postureLevers) since p, so every far obstacle is at least (far minimum - d)
+// away. When that is above cull_margin (collides()) or at least horizon + cull_margin
+// (linkClearances), only the near obstacles are looked at, and that bound stands in for the
+// far ones (it only shows above the horizon, where a lower bound is all that is promised);
+// otherwise a partition is remade at q (one bound per obstacle, which the query then uses). The
+// partition used last is tried first, then the link's others (eight, remade round robin: the
+// rollouts from one start pass the same places again). The partitions are an optimisation only:
+// for any sequence of postures, exact values (below the horizon) are bit for bit those of a
+// fresh workspace, collides() gives the same answer, and values above the horizon stay valid
+// lower bounds >= horizon, which may differ with the workspace's history.
+// CollisionWorkspace::broadPhaseSkips() and broadPhaseRebuilds() count its work. Self-collision
+// pairs are not part of it.
 #pragma once
 
 #include <Eigen/Core>
