@@ -588,6 +588,7 @@ struct CollisionWorkspace::Impl {
   // cheap bound at posture part_q(k) was at most the radius it was made with ("near", in index
   // order), and the smallest bound over the others ("far").
   static constexpr int kSlots = 8;
+  static constexpr double kLipschitz = 1.7320508075688774;  // sqrt(3), rounded up
 
   // Makes partition k of link i at the prepared posture; the bounds of every pair of link i go
   // to `bounds`.
@@ -637,8 +638,8 @@ struct CollisionWorkspace::Impl {
   }
 
   // A lower bound on link i's signed distance to every far obstacle of its partition k at the
-  // prepared posture: the far obstacles' smallest bound at the partition's posture, less a bound
-  // on how far the link's points have moved since: the smaller of the lever-arm bound
+  // prepared posture: the far obstacles' smallest bound at the partition's posture, less sqrt(3)
+  // times a bound on how far the link's points have moved since: the smaller of the lever-arm bound
   // (leverArms) and the posture bound at the partition's posture (postureLevers), both valid
   // for the straight move between the two postures (-inf without a partition, +inf without far
   // obstacles).
@@ -656,7 +657,11 @@ struct CollisionWorkspace::Impl {
       second += lever * move * prefix;  // joints before j move the axis of j with the point
       prefix += move;
     }
-    return far_min[k] - std::min(plain, first + second);
+    // It also bounds the far obstacles' cheap bounds at the prepared posture where it is > 0:
+    // a cheap bound falls by at most sqrt(3) times the points' motion while it stays positive
+    // (a box's per-axis gaps each move by at most as much as the points, so their norm by at
+    // most sqrt(3) times; the bounding-sphere and the segment distances are 1-Lipschitz).
+    return far_min[k] - kLipschitz * std::min(plain, first + second);
   }
 
   // The obstacles link i must look at for a query that far obstacles cannot affect when their
@@ -738,10 +743,14 @@ struct CollisionWorkspace::Impl {
     } else if (m > 0) {
       const double margin = world->options.cull_margin;
       Candidates c{all.data(), m, false, kInf, -1};
-      if (broad) {
-        const double need = std::max(horizon, 0.0) + margin;
-        c = candidates(i, need,
-                       world->options.broad_phase_radius + (std::isfinite(need) ? need : margin));
+      // With the broad phase, values are capped at `cap` = max(horizon, 0) + cull_margin +
+      // broad_phase_radius (above the horizon, so exact values are untouched): every obstacle
+      // whose cheap bound is below the cap is looked at, so the capped value depends on q alone,
+      // not on which partition served the query.
+      const double cap = std::max(horizon, 0.0) + margin + world->options.broad_phase_radius;
+      if (broad && std::isfinite(cap)) {
+        // (1e-9 m: the cheap bounds' rounding, so that an obstacle left out is surely above it.)
+        c = candidates(i, cap + 1e-9, cap + world->options.broad_phase_radius);
       } else {
         pairs += m;
       }
@@ -767,10 +776,9 @@ struct CollisionWorkspace::Impl {
         for (int k = 0; k < c.count; ++k)
           if (c.list[k] != first) consider(c.list[k]);
       }
-      // The far obstacles' bound is >= horizon + cull_margin: it can only be the minimum above
-      // the horizon, where a bound is all that is asked.
-      if (c.far < best) {
-        best = c.far;
+      // Far obstacles' cheap bounds are >= cap: the cap stands in for them (a bound >= horizon).
+      if (broad && std::isfinite(cap) && cap < best) {
+        best = cap;
         bj = c.far_j;
       }
     }

@@ -432,9 +432,9 @@ std::vector<Eigen::VectorXd> broadPhasePostures(const ArmModel& arm, int random,
 
 // The broad phase (cull on: a workspace that keeps its partitions across postures) against
 // independent truth, for radii that make every obstacle far, the default, and every obstacle
-// near: below the horizon the values of a fresh workspace (bit for bit) and of cull-off FCL
-// queries (bit for bit without closed forms), above it valid lower bounds that are >= the
-// horizon; collides() as with culling off.
+// near: the values of a fresh workspace bit for bit (above the horizon too), below the horizon
+// those of cull-off FCL queries (bit for bit without closed forms), above it valid lower bounds
+// that are >= the horizon; collides() as with culling off.
 TEST(CollisionWorldTest, BroadPhaseKeepsEveryAnswer) {
   const Scene scene = crowdedScene();
   const auto qs = broadPhasePostures(scene.arm, 60, 200);
@@ -464,8 +464,9 @@ TEST(CollisionWorldTest, BroadPhaseKeepsEveryAnswer) {
             w.linkClearances(q, fresh, horizon, depth, f, {true, closed_form});
             const Eigen::VectorXd& truth = depth ? off : off_fast;
             for (int i = 0; i < nc; ++i) {
-              if (c[i] < horizon || f[i] < horizon) {
-                ASSERT_EQ(c[i], f[i]) << radius << " " << t << " " << horizon << " " << i;
+              // Bit for bit, above the horizon too: the values depend on q alone.
+              ASSERT_EQ(c[i], f[i]) << radius << " " << t << " " << horizon << " " << i;
+              if (c[i] < horizon) {
                 if (!closed_form) {
                   ASSERT_EQ(c[i], truth[i]) << radius << " " << t << " " << i;
                 }

@@ -27,21 +27,24 @@
 // Broad phase (cull on, collides() and linkClearances()/refineClearances(); distance() always
 // looks at every pair): so that a query need not look at every obstacle, the workspace keeps,
 // per link, a few partitions of the obstacles, each made at some posture p: the "near" ones,
-// whose cheap bound at p was at most CollisionWorldOptions::broad_phase_radius (plus the query's
-// horizon or margin), and the smallest cheap bound over the others ("far"). At a query posture q,
-// the link's points have moved by at most d = min(lever-arm bound, posture-lever bound at p) (see
-// leverArms and postureLevers) since p, so every far obstacle is at least (far minimum - d)
-// away. When that is above cull_margin (collides()) or at least horizon + cull_margin
-// (linkClearances), only the near obstacles are looked at, and that bound stands in for the
-// far ones (it only shows above the horizon, where a lower bound is all that is promised);
-// otherwise a partition is remade at q (one bound per obstacle, which the query then uses). The
-// partition used last is tried first, then the link's others (eight, remade round robin: the
-// rollouts from one start pass the same places again). The partitions are an optimisation only:
-// for any sequence of postures, exact values (below the horizon) are bit for bit those of a
-// fresh workspace, collides() gives the same answer, and values above the horizon stay valid
-// lower bounds >= horizon, which may differ with the workspace's history.
-// CollisionWorkspace::broadPhaseSkips() and broadPhaseRebuilds() count its work. Self-collision
-// pairs are not part of it.
+// whose cheap bound at p was at most a radius, and the smallest cheap bound over the others
+// ("far"). At a query posture q, the link's points have moved by at most d = min(lever-arm
+// bound, posture-lever bound at p) (see leverArms and postureLevers) since p, so every far
+// obstacle's cheap bound (and signed distance) at q is at least (far minimum - sqrt(3) d) while
+// that is positive (a box's per-axis gaps each move by at most d). collides() looks at the near
+// obstacles only when that is above cull_margin. linkClearances() caps its values at
+// cap = max(horizon, 0) + cull_margin + broad_phase_radius (above the horizon, so exact values
+// are untouched) and looks at the near obstacles only when that proves every far cheap bound to
+// be >= cap; the capped value is then the same as from every obstacle. Otherwise a partition is
+// remade at q (one bound per obstacle, which the query then uses; radius: cap +
+// broad_phase_radius, or broad_phase_radius + cull_margin for collides()). The partition used
+// last is tried first, then the link's others (eight, remade round robin: the rollouts from one
+// start pass the same places again). The partitions are an optimisation only: for any sequence
+// of postures, every value is bit for bit that of a fresh workspace (so a rollout does not
+// depend on the workspace's history), and collides() gives the same answer; against culling
+// off, values below the horizon are exact and those above it lower bounds >= horizon, as
+// before, only capped. CollisionWorkspace::broadPhaseSkips() and broadPhaseRebuilds() count its
+// work. Self-collision pairs are not part of it.
 #pragma once
 
 #include <Eigen/Core>
@@ -66,10 +69,11 @@ struct CollisionWorldOptions {
   /// A pair is culled only when its lower bound beats the test by this much [m]: more than
   /// FCL's own error, so culling cannot change an answer.
   double cull_margin = 1e-5;
-  /// The broad phase's partition radius [m]: a link's partition (see "Culling" above) calls an
-  /// obstacle near when its cheap bound is at most this (plus the query's horizon or margin).
-  /// Larger: longer-lived partitions with longer near lists. Never changes an answer.
-  double broad_phase_radius = 0.03;
+  /// The broad phase's slack [m] (see "Broad phase" above): linkClearances() values are capped
+  /// this far above horizon + cull_margin, and partitions reach this far beyond the cap (for
+  /// collides(), beyond the margin). Larger: fewer capped values and longer-lived partitions,
+  /// but longer near lists. Never changes a collides() answer or an exact value.
+  double broad_phase_radius = 0.05;
   bool isValid(std::string* error) const;
 };
 
