@@ -16,13 +16,35 @@
 // penetrating shapes, so it is never used), or, for two cylinders, libccd's MPR (FCL's contact
 // query).
 //
-// Culling: before any FCL call, every link-obstacle pair gets a cheap lower bound on its signed
-// distance (the link segment's box in the obstacle's frame, bounding spheres, and exact
-// segment-point and segment-segment distances for sphere and capsule obstacles), then, where it
-// is close, the exact segment-box distance. Pairs these prove irrelevant are skipped, which
-// never changes an answer (`QueryOptions::cull = false` checks that). With
+// Culling: before any FCL call, every link-obstacle pair that is looked at gets a cheap lower
+// bound on its signed distance (the link segment's box in the obstacle's frame, bounding spheres,
+// and exact segment-point and segment-segment distances for sphere and capsule obstacles), then,
+// where it is close, the exact segment-box distance. Pairs these prove irrelevant are skipped,
+// which never changes an answer (`QueryOptions::cull = false` checks that). With
 // `QueryOptions::closed_form` the closed forms also settle collides() and linkClearances()
 // where they are exact, so FCL only sees what no closed form decides.
+//
+// Broad phase (cull on, collides() and linkClearances()/refineClearances(); distance() always
+// looks at every pair): so that a query need not look at every obstacle, the workspace keeps,
+// per link, a few partitions of the obstacles, each made at some posture p: the "near" ones,
+// whose cheap bound at p was at most a radius, and the smallest cheap bound over the others
+// ("far"). At a query posture q, the link's points have moved by at most d = min(lever-arm
+// bound, posture-lever bound at p) (see leverArms and postureLevers) since p, so every far
+// obstacle's cheap bound (and signed distance) at q is at least (far minimum - sqrt(3) d) while
+// that is positive (a box's per-axis gaps each move by at most d). collides() looks at the near
+// obstacles only when that is above cull_margin. linkClearances() caps its values at
+// cap = max(horizon, 0) + cull_margin + broad_phase_radius (above the horizon, so exact values
+// are untouched) and looks at the near obstacles only when that proves every far cheap bound to
+// be >= cap; the capped value is then the same as from every obstacle. Otherwise a partition is
+// remade at q (one bound per obstacle, which the query then uses; radius: cap +
+// broad_phase_radius, or broad_phase_radius + cull_margin for collides()). The partition used
+// last is tried first, then the link's others (eight, remade round robin: the rollouts from one
+// start pass the same places again). The partitions are an optimisation only: for any sequence
+// of postures, every value is bit for bit that of a fresh workspace (so a rollout does not
+// depend on the workspace's history), and collides() gives the same answer; against culling
+// off, values below the horizon are exact and those above it lower bounds >= horizon, as
+// before, only capped. CollisionWorkspace::broadPhaseSkips() and broadPhaseRebuilds() count its
+// work. Self-collision pairs are not part of it.
 #pragma once
 
 #include <Eigen/Core>
@@ -47,6 +69,11 @@ struct CollisionWorldOptions {
   /// A pair is culled only when its lower bound beats the test by this much [m]: more than
   /// FCL's own error, so culling cannot change an answer.
   double cull_margin = 1e-5;
+  /// The broad phase's slack [m] (see "Broad phase" above): linkClearances() values are capped
+  /// this far above horizon + cull_margin, and partitions reach this far beyond the cap (for
+  /// collides(), beyond the margin). Larger: fewer capped values and longer-lived partitions,
+  /// but longer near lists. Never changes a collides() answer or an exact value.
+  double broad_phase_radius = 0.05;
   bool isValid(std::string* error) const;
 };
 
@@ -108,8 +135,15 @@ class CollisionWorkspace {
 
   /// Total FCL narrow-phase calls (distance and collide) made with this workspace.
   long narrowPhaseCalls() const;
-  /// Link-obstacle pairs looked at so far (culled or not).
+  /// Link-obstacle pairs looked at so far (culled or not): pairs whose bound was computed, or
+  /// that went to FCL without culling. Pairs the broad phase skipped are not counted here.
   long pairTests() const;
+  /// Link-obstacle pairs the broad phase settled without looking at them (far obstacles of a
+  /// link's partition, see "Culling" above), over all cull-on collides(), linkClearances() and
+  /// refineClearances() queries made with this workspace.
+  long broadPhaseSkips() const;
+  /// Link partitions the broad phase (re)made so far: each costs one bound per obstacle.
+  long broadPhaseRebuilds() const;
 
   struct Impl;
 
