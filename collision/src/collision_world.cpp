@@ -43,6 +43,8 @@ bool CollisionWorldOptions::isValid(std::string* error) const {
     return fail("CollisionWorldOptions.cull_margin must be >= 0 m");
   if (!(broad_phase_radius >= 0.0 && std::isfinite(broad_phase_radius)))
     return fail("CollisionWorldOptions.broad_phase_radius must be >= 0 m");
+  if (broad_phase_min_obstacles < 0)
+    return fail("CollisionWorldOptions.broad_phase_min_obstacles must be >= 0");
   return true;
 }
 
@@ -841,6 +843,7 @@ bool CollisionWorld::collides(const Eigen::Ref<const Eigen::VectorXd>& q, Collis
   w.prepare(q);
   const int nl = linkCount(), m = obstacleCount();
   const double margin = impl_->options.cull_margin;
+  const bool broad = m >= impl_->options.broad_phase_min_obstacles;
   for (int i = 0; i < nl && m > 0; ++i) {
     if (!options.cull) {
       w.pairs += m;
@@ -850,11 +853,17 @@ bool CollisionWorld::collides(const Eigen::Ref<const Eigen::VectorXd>& q, Collis
     }
     // Far obstacles more than the margin away cannot touch (and after a rebuild, the far ones'
     // bounds exceed the radius, which is above the margin): only the near list is looked at.
-    const CollisionWorkspace::Impl::Candidates c =
-        w.candidates(i, std::nextafter(margin, kInf), impl_->options.broad_phase_radius + margin);
-    for (int k = 0; k < c.count; ++k) {
-      const int j = c.list[k];
-      const double cheap = c.fresh ? w.bounds[j] : impl_->cheapBound(i, j, w.a[i], w.b[i]);
+    // Below broad_phase_min_obstacles, every obstacle is (no partitions).
+    CollisionWorkspace::Impl::Candidates c{};
+    if (broad) {
+      c = w.candidates(i, std::nextafter(margin, kInf), impl_->options.broad_phase_radius + margin);
+    } else {
+      w.pairs += m;
+    }
+    const int count = broad ? c.count : m;
+    for (int k = 0; k < count; ++k) {
+      const int j = broad ? c.list[k] : k;
+      const double cheap = broad && c.fresh ? w.bounds[j] : impl_->cheapBound(i, j, w.a[i], w.b[i]);
       if (cheap > margin) continue;
       const Impl::ClosedForm cf = impl_->closedForm(i, j, w.a[i], w.b[i], cheap);
       if (cf.value > margin) continue;
@@ -1005,6 +1014,7 @@ void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q
   checkWorkspace(impl_.get(), w);
   checkSize("CollisionWorld::refineClearances bounds", clearanceCount(), bounds.size());
   const int nl = linkCount(), nc = clearanceCount();
+  const bool broad = obstacleCount() >= impl_->options.broad_phase_min_obstacles;
   bool any = false;
   for (int i = 0; i < nc; ++i) any = any || !(bounds[i] >= horizon);
   if (!any) return;  // not even forward kinematics
@@ -1012,7 +1022,7 @@ void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q
   for (int i = 0; i < nc; ++i) {
     if (bounds[i] >= horizon) continue;
     bounds[i] =
-        i < nl ? w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form, true,
+        i < nl ? w.linkBest(i, horizon, penetration_depth, options.cull, options.closed_form, broad,
                             nullptr, nullptr, nullptr)
                : w.selfBest(i - nl, horizon, penetration_depth, options.cull, options.closed_form);
   }

@@ -24,8 +24,9 @@
 // `QueryOptions::closed_form` the closed forms also settle collides() and linkClearances()
 // where they are exact, so FCL only sees what no closed form decides.
 //
-// Broad phase (cull on, collides() and linkClearances()/refineClearances(); distance() always
-// looks at every pair): so that a query need not look at every obstacle, the workspace keeps,
+// Broad phase (cull on, in worlds with at least CollisionWorldOptions::broad_phase_min_obstacles
+// obstacles; collides() and linkClearances()/refineClearances(); distance() always looks at
+// every pair): so that a query need not look at every obstacle, the workspace keeps,
 // per link, a few partitions of the obstacles, each made at some posture p: the "near" ones,
 // whose cheap bound at p was at most a radius, and the smallest cheap bound over the others
 // ("far"). At a query posture q, the link's points have moved by at most d = min(lever-arm
@@ -74,6 +75,11 @@ struct CollisionWorldOptions {
   /// collides(), beyond the margin). Larger: fewer capped values and longer-lived partitions,
   /// but longer near lists. Never changes a collides() answer or an exact value.
   double broad_phase_radius = 0.05;
+  /// The broad phase runs in worlds with at least this many obstacles; with fewer, every query
+  /// looks at every obstacle (no partitions, no cap), as the bookkeeping costs more than it
+  /// saves there (callgrind, start 23: the Panda scene's 3 obstacles 607k -> 639k instructions
+  /// per rollout with it; the 8-obstacle clutter 404k -> 380k, 32 obstacles 615k -> 433k).
+  int broad_phase_min_obstacles = 6;
   bool isValid(std::string* error) const;
 };
 
