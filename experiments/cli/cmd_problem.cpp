@@ -1,6 +1,11 @@
 // `imitate problem` and `imitate evaluate`: the Problem opened to outside optimisers.
+#include <unistd.h>
+
+#include <cerrno>
 #include <condition_variable>
+#include <cstring>
 #include <deque>
+#include <exception>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -62,6 +67,52 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
   }
 }
 
+// Standard input split into lines ('\n' removed, as std::getline), read with read(2) in 64 KiB
+// blocks: std::cin, synchronised with stdio, costs a locked getc per character, which made the
+// one reader thread the evaluation's bottleneck (a fifth of its CPU time on 10,000 lines).
+class StdinLines {
+ public:
+  /// The next line; false at end of input (a last line without '\n' still counts). Throws
+  /// InputError when stdin cannot be read.
+  bool next(std::string& line) {
+    for (;;) {
+      const size_t nl = buf_.find('\n', pos_);
+      if (nl != std::string::npos) {
+        line.assign(buf_, pos_, nl - pos_);
+        pos_ = nl + 1;
+        return true;
+      }
+      if (eof_) {
+        if (pos_ >= buf_.size()) return false;
+        line.assign(buf_, pos_, std::string::npos);
+        pos_ = buf_.size();
+        return true;
+      }
+      fill();
+    }
+  }
+  /// Whether a whole further line is already read (so an answer's flush can wait for it).
+  bool lineBuffered() const { return buf_.find('\n', pos_) != std::string::npos; }
+
+ private:
+  void fill() {
+    buf_.erase(0, pos_);
+    pos_ = 0;
+    char chunk[65536];
+    for (;;) {
+      const ssize_t r = ::read(STDIN_FILENO, chunk, sizeof chunk);
+      if (r < 0 && errno == EINTR) continue;
+      if (r < 0) throw InputError(std::string("stdin: read failed: ") + std::strerror(errno));
+      if (r == 0) eof_ = true;
+      buf_.append(chunk, static_cast<size_t>(r > 0 ? r : 0));
+      return;
+    }
+  }
+  std::string buf_;
+  size_t pos_ = 0;
+  bool eof_ = false;
+};
+
 // Reads stdin line by line, evaluates with `jobs` workers and writes the answers in input
 // order, each as soon as it and all before it are done (so an ask/tell loop over a pipe works).
 // The work moves in batches: a worker takes every queued line up to kBatch at once, the reader
@@ -71,9 +122,10 @@ nlohmann::json evaluateLine(const Problem& p, ProblemWorkspace& ws, const std::s
 void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_dir) {
   if (jobs <= 1) {
     auto ws = p.makeWorkspace();
+    StdinLines input;
     std::string line, out;
     long seq = 0;
-    while (std::getline(std::cin, line)) {
+    while (input.next(line)) {
       if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
       ++seq;
       out = answerText(evaluateLine(p, *ws, line, seq, trajectory_dir));
@@ -81,7 +133,7 @@ void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_di
       // Flush only when no further input is already buffered: a pipe read ahead gives whole
       // runs of lines one write, and an ask/tell partner still gets each answer at once.
       std::cout << out;
-      if (std::cin.rdbuf()->in_avail() <= 0) std::cout << std::flush;
+      if (!input.lineBuffered()) std::cout << std::flush;
     }
     std::cout << std::flush;
     return;
@@ -155,17 +207,24 @@ void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_di
       if (finished) return;
     }
   });
+  StdinLines input;
   std::string line;
   long seq = 0;
-  while (std::getline(std::cin, line)) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    bool wake;
-    {
-      std::lock_guard<std::mutex> lock(mu);
-      queue.push_back({++seq, line});
-      wake = idle > 0;
+  // A read error ends the input: the lines before it are answered, then it is reported.
+  std::exception_ptr read_error;
+  try {
+    while (input.next(line)) {
+      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+      bool wake;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        queue.push_back({++seq, line});
+        wake = idle > 0;
+      }
+      if (wake) cv_work.notify_one();
     }
-    if (wake) cv_work.notify_one();
+  } catch (...) {
+    read_error = std::current_exception();
   }
   {
     std::lock_guard<std::mutex> lock(mu);
@@ -176,6 +235,7 @@ void evaluateStream(const Problem& p, int jobs, const std::string& trajectory_di
   cv_done.notify_all();
   for (auto& t : workers) t.join();
   writer.join();
+  if (read_error) std::rethrow_exception(read_error);
 }
 
 }  // namespace
