@@ -206,21 +206,7 @@ ReportOutcome writeReport(const std::string& dir) {
           "`gnuplot -e \"fmt='png'\" <name>.gp` (or `fmt='svg'`).\n\n";
   }
   if (!scene_note.empty()) md << "Scene: " << scene_note << ".\n\n";
-  for (const auto& f : figures) {
-    if (!f.skipped.empty()) {
-      md << "- `" << f.name << "` skipped: " << f.skipped << ".\n\n";
-      continue;
-    }
-    if (!gnuplot) continue;
-    if (!f.rendered) {
-      md << "- `" << f.name
-         << "`: gnuplot failed (see `figures/gnuplot.log`; the script is `figures/" << f.name
-         << ".gp`).\n\n";
-      continue;
-    }
-    md << "![" << f.name << "](figures/" << f.name << ".png)\n\n*" << f.caption
-       << "* (SVG: `figures/" << f.name << ".svg`)\n\n";
-  }
+  md << report::figureList(figures, gnuplot);
   writeText(out.report_path, md.str());
   return out;
 }

@@ -95,6 +95,26 @@ std::string FigureMaker::preamble(const std::string& name, int w, int h) const {
   return s.str();
 }
 
+std::string figureList(const std::vector<Figure>& figures, bool gnuplot) {
+  std::ostringstream md;
+  for (const auto& f : figures) {
+    if (!f.skipped.empty()) {
+      md << "- `" << f.name << "` skipped: " << f.skipped << ".\n\n";
+      continue;
+    }
+    if (!gnuplot) continue;
+    if (!f.rendered) {
+      md << "- `" << f.name
+         << "`: gnuplot failed (see `figures/gnuplot.log`; the script is `figures/" << f.name
+         << ".gp`).\n\n";
+      continue;
+    }
+    md << "![" << f.name << "](figures/" << f.name << ".png)\n\n*" << f.caption
+       << "* (SVG: `figures/" << f.name << ".svg`)\n\n";
+  }
+  return md.str();
+}
+
 bool FigureMaker::render(const std::string& name, const std::string& script) const {
   writeFile(name + ".gp", script);
   if (!gnuplot_) return false;

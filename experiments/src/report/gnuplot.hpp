@@ -8,6 +8,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace imitate::report {
 
@@ -24,6 +25,11 @@ struct Figure {
   bool rendered = false;
   std::string skipped;  ///< why it was not made (empty: it was made)
 };
+
+/// The report's markdown list of `figures`: each rendered one as its PNG with its caption (and
+/// where its SVG is), a skipped one with why, a failed render with where to look; without
+/// `gnuplot` only the skipped ones are listed.
+std::string figureList(const std::vector<Figure>& figures, bool gnuplot);
 
 class FigureMaker {
  public:

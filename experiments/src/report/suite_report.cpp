@@ -562,18 +562,7 @@ ReportOutcome writeSuiteReport(const std::string& dir, const Results& r) {
   if (!gnuplot)
     md << "gnuplot was not found (or IMITATE_NO_GNUPLOT is set): the figures were skipped; their "
           "data and scripts are in `figures/`.\n\n";
-  for (const auto& f : figures) {
-    if (!f.skipped.empty()) {
-      md << "- `" << f.name << "` skipped: " << f.skipped << ".\n\n";
-      continue;
-    }
-    if (!gnuplot) continue;
-    if (!f.rendered) {
-      md << "- `" << f.name << "`: gnuplot failed (see `figures/gnuplot.log`).\n\n";
-      continue;
-    }
-    md << "![" << f.name << "](figures/" << f.name << ".png)\n\n*" << f.caption << "*\n\n";
-  }
+  md << figureList(figures, gnuplot);
   writeText(out.report_path, md.str());
   return out;
 }
