@@ -229,6 +229,14 @@ BENCHMARK(BM_Rollout)
     ->ArgNames({"start", "obstacles"})
     ->Unit(benchmark::kMicrosecond);
 
+// Every start of the paper scene (obstacles 2) and unchecked (0), one start per benchmark: the
+// issue's "no start above 2.5x the unchecked rollout" is checked over all 23, not only 1, 12, 23.
+BENCHMARK(BM_Rollout)
+    ->Name("BM_RolloutEachStart")
+    ->ArgsProduct({benchmark::CreateDenseRange(0, 22, 1), {0, 2}})
+    ->ArgNames({"start", "obstacles"})
+    ->Unit(benchmark::kMicrosecond);
+
 // The experiment's mix: the 23 starts in turn, each with fresh exploration, in the paper scene
 // (obstacles 2), with 30 random shapes added (32), or without contact (0).
 void BM_RolloutAllStarts(benchmark::State& state) {

@@ -52,6 +52,9 @@ set_target_properties(imitate_python PROPERTIES
 target_link_libraries(imitate_python PRIVATE imitate::experiments Threads::Threads)
 target_compile_definitions(imitate_python PRIVATE IMITATE_VERSION="${PROJECT_VERSION}")
 imitate_warnings(imitate_python)
+if(TARGET imitate_adapt_pagmo)  # the CMA-ES/xNES engine, opened at run time (adapt/CMakeLists.txt)
+  add_dependencies(imitate_python imitate_adapt_pagmo)
+endif()
 
 # The pure-Python part sits beside the extension in the build tree.
 set(_imitate_py_files __init__.py)

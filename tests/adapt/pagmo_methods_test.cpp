@@ -6,11 +6,13 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <link.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <sstream>
 #include <thread>
 
@@ -46,6 +48,44 @@ PagmoMethod method(const std::string& algorithm, std::map<std::string, std::stri
   for (const auto& [k, v] : options) o.set(k, v);
   return PagmoMethod(o);
 }
+
+// Whether a shared object whose path contains `name` is loaded in this process.
+bool loaded(const char* name) {
+  struct Search {
+    const char* name;
+    bool found;
+  } search{name, false};
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* data) {
+        auto* s = static_cast<Search*>(data);
+        if (info->dlpi_name != nullptr && std::strstr(info->dlpi_name, s->name) != nullptr)
+          s->found = true;
+        return 0;
+      },
+      &search);
+  return search.found;
+}
+
+// pagmo is loaded by the first solve, not with the library (adapt/src/pagmo_engine.hpp): a
+// process that never runs CMA-ES or xNES does not pay its ~50 ms of start-up. (ctest runs each
+// test in a process of its own, where nothing has solved before; run together with the others,
+// an earlier test may have loaded the engine, and then only the second half is checked.)
+#if !defined(IMITATE_STATIC_BUILD)
+TEST(PagmoMethod, LoadsPagmoOnTheFirstSolveOnly) {
+  const bool before = loaded("libimitate_adapt_pagmo");
+  EXPECT_EQ(loaded("libpagmo"), before);
+  // Naming, options and validation need no engine.
+  const PagmoMethod m = method("cmaes");
+  EXPECT_EQ(m.name(), "cmaes");
+  EXPECT_EQ(loaded("libpagmo"), before);
+  Rng rng(1);
+  const Summary s = m.solve(*quadraticProblem(), Budget{3}, rng);
+  EXPECT_GE(s.trials, 1);
+  EXPECT_LE(s.trials, 3);
+  EXPECT_TRUE(loaded("libimitate_adapt_pagmo"));
+  EXPECT_TRUE(loaded("libpagmo"));
+}
+#endif
 
 TEST(PagmoOptions, DefaultsAreValidAndSetValidates) {
   PagmoOptions o;
