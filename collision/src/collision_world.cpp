@@ -382,6 +382,8 @@ struct CollisionWorkspace::Impl {
         part_lever(world->links.size() * kSlots * world->arm.dof()),
         current(world->links.size(), 0),
         victim(world->links.size(), 0) {
+    axis_world.resize(world->arm.dof());
+    origin_world.resize(world->arm.dof());
     for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
     for (const auto& l : world->links)
       links.push_back(std::make_unique<fcl::CollisionObjectd>(l.geometry));
@@ -411,6 +413,7 @@ struct CollisionWorkspace::Impl {
     world->arm.forwardKinematics(q, arm);
     prepared_q = q;
     prepared = true;
+    axes_ready = false;
     for (size_t i = 0; i < a.size(); ++i) {
       const CollisionWorld::Impl::Link& l = world->links[i];
       const Eigen::Isometry3d& frame = l.body < 0 ? world->arm.base() : arm.frames[l.body];
@@ -792,7 +795,20 @@ struct CollisionWorkspace::Impl {
   ArmData arm;
   std::vector<Eigen::Vector3d> a, b;  // link segment ends [m, world]
   std::vector<char> ready;            // FCL transform of link i is current
-  bool prepared = false;              // arm, a, b are of posture prepared_q
+  // The joints' axes and origins in world coordinates at the prepared posture (linkPlanes),
+  // made on first use (axes_ready).
+  bool axes_ready = false;
+  std::vector<Eigen::Vector3d> axis_world, origin_world;
+  void prepareAxes() {
+    if (axes_ready) return;
+    const int n = world->arm.dof();
+    for (int j = 0; j < n; ++j) {
+      axis_world[j] = arm.frames[j].linear() * world->arm.joints()[j].axis;
+      origin_world[j] = arm.frames[j].translation();
+    }
+    axes_ready = true;
+  }
+  bool prepared = false;  // arm, a, b are of posture prepared_q
   Eigen::VectorXd prepared_q;
   std::vector<std::unique_ptr<fcl::CollisionObjectd>> links;
   Eigen::VectorXd bounds;  // one link's bound per obstacle
@@ -1026,6 +1042,94 @@ void CollisionWorld::refineClearances(const Eigen::Ref<const Eigen::VectorXd>& q
                             nullptr, nullptr, nullptr)
                : w.selfBest(i - nl, horizon, penetration_depth, options.cull, options.closed_form);
   }
+}
+
+}  // namespace imitate
+
+namespace imitate {
+
+int CollisionWorld::linkPlanes(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
+                               int i, double horizon, int max_planes, double* offsets,
+                               double* slopes, double& far) const {
+  CollisionWorkspace::Impl& w = *ws.impl_;
+  checkWorkspace(impl_.get(), w);
+  checkArgument(i >= 0 && i < linkCount(), "CollisionWorld::linkPlanes: no such link");
+  far = kInf;
+  const int m = obstacleCount(), n = arm().dof();
+  const Impl::Link& l = impl_->links[i];
+  if (l.general || m >= impl_->options.broad_phase_min_obstacles) return -1;
+  w.prepare(q);
+  w.prepareAxes();
+  const Eigen::Vector3d& e0 = w.a[i];
+  const Eigen::Vector3d& e1 = l.sphere ? w.a[i] : w.b[i];
+  double* bounds = w.bounds.data();
+  for (int j = 0; j < m; ++j) {
+    bounds[j] = impl_->cheapBound(i, j, w.a[i], w.b[i]);
+    if (std::isnan(bounds[j])) return -1;
+  }
+  const int moving = std::min(l.body, n - 1) + 1;  // the joints that move the link
+  int planes = 0;
+  while (planes < max_planes) {
+    int j = -1;  // the nearest obstacle below the horizon without a plane yet
+    for (int k = 0; k < m; ++k)
+      if (bounds[k] < horizon && (j < 0 || bounds[k] < bounds[j])) j = k;
+    if (j < 0) break;
+    const Impl::Obs& o = impl_->obs[j];
+    // A point p of the link's core (nearest the obstacle, for a tight plane), the obstacle's
+    // point c nearest p and the normal u = (p - c) / |p - c|: the obstacle is convex, so it lies
+    // in {x : u.(x - c) <= 0} whichever p was taken.
+    Eigen::Vector3d u = Eigen::Vector3d::Zero(), c = Eigen::Vector3d::Zero();
+    switch (o.type) {
+      case ShapeType::kSphere:
+      case ShapeType::kCapsule: {
+        const detail::SegmentSegmentNearest near =
+            detail::segmentSegmentNearest(e0, e1, o.c1, o.c2);
+        const Eigen::Vector3d p = e0 + near.s * (e1 - e0);
+        const Eigen::Vector3d axis = o.c2 - o.c1;
+        const double len2 = axis.squaredNorm();
+        const double t = len2 > 0.0 ? std::clamp((p - o.c1).dot(axis) / len2, 0.0, 1.0) : 0.0;
+        const Eigen::Vector3d core = o.c1 + t * axis;  // the core's point nearest p
+        const Eigen::Vector3d d = p - core;
+        const double len = d.norm();
+        if (!(len > o.radius)) return -1;  // p inside the obstacle
+        u = d / len;
+        c = core + o.radius * u;
+        break;
+      }
+      case ShapeType::kBox: {
+        const Eigen::Vector3d la = o.rot_t * (e0 - o.center), lb = o.rot_t * (e1 - o.center);
+        const double t = detail::segmentBoxNearest(la, lb, o.half).t;
+        const Eigen::Vector3d pl = la + t * (lb - la);
+        const Eigen::Vector3d cl = pl.cwiseMax(-o.half).cwiseMin(o.half);  // the box's nearest
+        const Eigen::Vector3d d = pl - cl;
+        const double len = d.norm();
+        if (!(len > 0.0)) return -1;  // the core meets the box
+        u = o.rot_t.transpose() * (d / len);
+        c = o.center + o.rot_t.transpose() * cl;
+        break;
+      }
+    }
+    offsets[2 * planes] = u.dot(e0 - c) - l.radius;
+    offsets[2 * planes + 1] = u.dot(e1 - c) - l.radius;
+    double* row0 = slopes + static_cast<Eigen::Index>(2 * planes) * n;
+    double* row1 = row0 + n;
+    for (int k = 0; k < n; ++k) {
+      if (k >= moving) {
+        row0[k] = row1[k] = 0.0;
+      } else if (arm().joints()[k].type == JointType::kPrismatic) {
+        row0[k] = row1[k] = u.dot(w.axis_world[k]);
+      } else {
+        // u.(w x (E - o)) = (E - o).(u x w)
+        const Eigen::Vector3d uw = u.cross(w.axis_world[k]);
+        row0[k] = uw.dot(e0 - w.origin_world[k]);
+        row1[k] = uw.dot(e1 - w.origin_world[k]);
+      }
+    }
+    bounds[j] = kInf;  // has its plane
+    ++planes;
+  }
+  for (int j = 0; j < m; ++j) far = std::min(far, bounds[j]);
+  return planes;
 }
 
 }  // namespace imitate

@@ -19,17 +19,24 @@ inline double segmentPointDistance(const Eigen::Vector3d& a, const Eigen::Vector
   return (a + t * ab - p).norm();
 }
 
-/// Distance between the segments [a, b] and [c, d] (degenerate segments allowed). Minimises
+/// The nearest points a + s (b - a) and c + t (d - c) of the segments [a, b] and [c, d]
+/// (degenerate segments allowed): s, t in [0, 1] and the difference of the points. Minimises
 /// |(a + s u) - (c + t v)| over s, t in [0, 1]: the unconstrained optimum, then t clamped and s
 /// re-optimised for it (the function is convex, so this reaches the constrained minimum).
-inline double segmentSegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                     const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+struct SegmentSegmentNearest {
+  double s, t;
+  Eigen::Vector3d gap;  // (a + s u) - (c + t v)
+};
+inline SegmentSegmentNearest segmentSegmentNearest(const Eigen::Vector3d& a,
+                                                   const Eigen::Vector3d& b,
+                                                   const Eigen::Vector3d& c,
+                                                   const Eigen::Vector3d& d) {
   constexpr double kTiny = 1e-300;
   const Eigen::Vector3d u = b - a, v = d - c, w = a - c;
   const double A = u.squaredNorm(), B = u.dot(v), C = v.squaredNorm();
   const double D = u.dot(w), E = v.dot(w);
   double s = 0.0, t = 0.0;
-  if (A <= kTiny && C <= kTiny) return w.norm();
+  if (A <= kTiny && C <= kTiny) return {0.0, 0.0, w};
   if (A <= kTiny) {
     t = std::clamp(E / C, 0.0, 1.0);
   } else if (C <= kTiny) {
@@ -46,7 +53,13 @@ inline double segmentSegmentDistance(const Eigen::Vector3d& a, const Eigen::Vect
       s = std::clamp((B - D) / A, 0.0, 1.0);
     }
   }
-  return (w + s * u - t * v).norm();
+  return {s, t, w + s * u - t * v};
+}
+
+/// Distance between the segments [a, b] and [c, d] (degenerate segments allowed).
+inline double segmentSegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                     const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+  return segmentSegmentNearest(a, b, c, d).gap.norm();
 }
 
 /// Distance between the axis-aligned box [lo, hi] and the box [-half, half] (same frame).
@@ -64,11 +77,16 @@ inline double aabbBoxGap(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
 
 namespace imitate::detail {
 
-/// Distance between the segment [a, b] and the box [-half, half] (same frame); 0 when they
-/// meet. The squared distance is convex and piecewise quadratic in the segment parameter, with
-/// breaks where a coordinate crosses a face plane: minimise each piece in closed form.
-inline double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                 const Eigen::Vector3d& half) {
+/// The point of the segment [a, b] nearest the box [-half, half] (same frame): its parameter t
+/// in [0, 1] and its squared distance (0 when they meet, t then any meeting point's). The
+/// squared distance is convex and piecewise quadratic in the segment parameter, with breaks
+/// where a coordinate crosses a face plane: minimise each piece in closed form.
+struct SegmentBoxNearest {
+  double squared;
+  double t;
+};
+inline SegmentBoxNearest segmentBoxNearest(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                           const Eigen::Vector3d& half) {
   const Eigen::Vector3d d = b - a;
   double t[8];
   int n = 0;
@@ -83,7 +101,7 @@ inline double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d
   }
   for (int m = 1; m < n; ++m)  // insertion sort of at most 8 values
     for (int k = m; k > 0 && t[k] < t[k - 1]; --k) std::swap(t[k], t[k - 1]);
-  double best = std::numeric_limits<double>::infinity();
+  double best = std::numeric_limits<double>::infinity(), arg = 0.0;
   for (int m = 0; m + 1 < n; ++m) {
     const double t0 = t[m], t1 = t[m + 1];
     if (t1 <= t0 && n > 2) continue;
@@ -113,9 +131,19 @@ inline double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d
       const double e = off[k] + ts * d[k];
       f += e * e;
     }
-    best = std::min(best, f);
+    if (f < best) {
+      best = f;
+      arg = ts;
+    }
   }
-  return std::sqrt(best);
+  return {best, arg};
+}
+
+/// Distance between the segment [a, b] and the box [-half, half] (same frame); 0 when they
+/// meet.
+inline double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                 const Eigen::Vector3d& half) {
+  return std::sqrt(segmentBoxNearest(a, b, half).squared);
 }
 
 }  // namespace imitate::detail

@@ -86,7 +86,17 @@ class SceneContactWorkspace final : public ContactWorkspace {
         full_cache(nl),
         full_posture(nl, n),
         full_first(n),
-        full_second(n) {
+        full_second(n),
+        plane_count(links, -1),
+        plane_far(links),
+        plane_off(static_cast<Eigen::Index>(links) * kPlanes * 2),
+        plane_slope(static_cast<Eigen::Index>(links) * kPlanes * 2 * n),
+        dq_from(n),
+        dq_to(n),
+        full_plane_count(links, -1),
+        full_plane_far(links),
+        full_plane_off(plane_off.size()),
+        full_plane_slope(plane_slope.size()) {
     cache_q.setZero();
     cache.setConstant(-kInf);
     posture.setZero();
@@ -151,6 +161,19 @@ class SceneContactWorkspace final : public ContactWorkspace {
   Eigen::VectorXd full_q, full_cache;
   Eigen::MatrixXd full_posture;
   Eigen::VectorXd full_first, full_second;
+  // The directional certificate (ContactOptions::plane_certificate): per link entry, up to
+  // kPlanes separating planes at cache_q (CollisionWorld::linkPlanes; plane_count -1: none),
+  // link i's plane p, end e at offset (i kPlanes + p) 2 + e of plane_off and, times n, of
+  // plane_slope; plane_far: the cheap bound over the link's obstacles without a plane. Valid
+  // with the cache when planes_valid.
+  static constexpr int kPlanes = 3;
+  bool planes_valid = false;
+  std::vector<int> plane_count;
+  Eigen::VectorXd plane_far, plane_off, plane_slope;
+  Eigen::VectorXd dq_from, dq_to;  // signed moves from cache_q (the plane check's scratch)
+  bool full_planes_valid = false;  // the kept full refresh's planes
+  std::vector<int> full_plane_count;
+  Eigen::VectorXd full_plane_far, full_plane_off, full_plane_slope;
   ContactCounters counters;
 };
 
@@ -264,6 +287,7 @@ class Stepper {
     world_.refineClearances(q, ws_.cw, horizon, depth, ws_.cache, query_);
     world_.postureLevers(q, ws_.cw, ws_.posture);
     normalise();
+    makePlanes(q, horizon);
     ws_.cache_q = q;
     ws_.cache_valid = true;
     ws_.last_to = q;  // the next step most likely starts here, at no distance from the cache
@@ -286,6 +310,11 @@ class Stepper {
       ws_.normalised = ws_.full_normalised;
       std::copy(ws_.full_probe, ws_.full_probe + SceneContactWorkspace::kProbes, ws_.probe);
       ws_.probes = ws_.full_probes;
+      ws_.planes_valid = ws_.full_planes_valid;
+      ws_.plane_count = ws_.full_plane_count;
+      ws_.plane_far = ws_.full_plane_far;
+      ws_.plane_off = ws_.full_plane_off;
+      ws_.plane_slope = ws_.full_plane_slope;
       ws_.cache_q = q;
       ws_.cache_valid = true;
       ws_.last_to = q;
@@ -307,6 +336,11 @@ class Stepper {
     ws_.full_normalised = ws_.normalised;
     std::copy(ws_.probe, ws_.probe + SceneContactWorkspace::kProbes, ws_.full_probe);
     ws_.full_probes = ws_.probes;
+    ws_.full_planes_valid = ws_.planes_valid;
+    ws_.full_plane_count = ws_.plane_count;
+    ws_.full_plane_far = ws_.plane_far;
+    ws_.full_plane_off = ws_.plane_off;
+    ws_.full_plane_slope = ws_.plane_slope;
     return c;
   }
 
@@ -386,6 +420,102 @@ class Stepper {
       ws_.first[j] = fj;
       ws_.second[j] = sj;
     }
+  }
+
+  // The separating planes of the fresh cache at q (see the workspace), for the links with an
+  // entry below the horizon (the others are left to the lever bounds).
+  void makePlanes(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon) {
+    ws_.planes_valid = o_.plane_certificate;
+    if (!ws_.planes_valid) return;
+    constexpr int kPlanes = SceneContactWorkspace::kPlanes;
+    const Eigen::Index n = ws_.n;
+    for (int i = 0; i < ws_.links; ++i) {
+      ws_.plane_count[i] =
+          ws_.cache[i] < horizon
+              ? world_.linkPlanes(
+                    q, ws_.cw, i, horizon, kPlanes,
+                    ws_.plane_off.data() + static_cast<Eigen::Index>(i) * kPlanes * 2,
+                    ws_.plane_slope.data() + static_cast<Eigen::Index>(i) * kPlanes * 2 * n,
+                    ws_.plane_far[i])
+              : -1;
+    }
+  }
+
+  // The directional certificate of the step from `from` to `to`, after the per-entry check
+  // (entryCheck, whose e_from, e_to and quad it reads) failed: every entry that the lever
+  // bound does not prove free must be a link with planes at cache_q, whose far obstacles the
+  // lever bound proves free, and whose every plane p and core end E keeps the link off the
+  // obstacle along the whole step:
+  //   min(h + g.(from - cache_q), h + g.(to - cache_q)) - R > margin,
+  // with h = plane_off and g = plane_slope (CollisionWorld::linkPlanes): first order exactly,
+  // and R the remainder for joint moves a = a_max (each |q_j - cache_q_j| along the step is at
+  // most a_j, and the first-order term is affine along the step, so its least is at an end).
+  // Moving the joints one at a time from the distal end, joint j turns the end about its axis
+  // at cache_q by theta = q_j - cache_q_j: u.(Rot - I) v = sin(theta) u.(w x v) + (1 - cos
+  // theta) u.(w x (w x v)), v the end's offset from the axis after the joints beyond j moved,
+  // which is the end's offset at cache_q plus at most sum_{k > j} L(i, k) a_k (L = leverArms());
+  // so with |sin t| <= |t|, |t - sin t| <= |t|^3 / 6, 1 - cos t <= t^2 / 2, |g_j| <= posture(i, j)
+  // and the end's distance from axis j <= L(i, j):
+  //   R = sum_j a_j sum_{k > j} L(i, k) a_k + sum_j L(i, j) a_j^2 / 2 + sum_j posture(i, j) a_j^3 /
+  //   6
+  // (its first sum is quad, the lever bound's own second-order term). A prismatic joint moves
+  // the end by exactly theta along its axis (the terms above only add slack). On success
+  // `at_to` is a lower bound on every entry's clearance at `to`.
+  bool planeCheck(const Eigen::Ref<const Eigen::VectorXd>& from,
+                  const Eigen::Ref<const Eigen::VectorXd>& to, double& at_to) {
+    constexpr int kPlanes = SceneContactWorkspace::kPlanes;
+    const int nl = ws_.nl, n = ws_.n;
+    const double margin = o_.certify_margin;
+    const double* c = ws_.cache.data();
+    const double* ef = ws_.e_from.data();
+    const double* et = ws_.e_to.data();
+    const double* qd = ws_.quad.data();
+    const double* a = ws_.a_max.data();
+    double* dqf = ws_.dq_from.data();
+    double* dqt = ws_.dq_to.data();
+    bool moves = false;
+    double lb_to = kInf;
+    for (int i = 0; i < nl; ++i) {
+      const double moved = maxOf(ef[i], et[i]) + qd[i];
+      if (c[i] - moved > margin) {
+        lb_to = minOf(lb_to, c[i] - et[i] - qd[i]);
+        continue;
+      }
+      if (i >= ws_.links || ws_.plane_count[i] < 0) return false;
+      const double far = ws_.plane_far[i];
+      if (far < kInf) {
+        if (!(far - moved > margin)) return false;
+        lb_to = minOf(lb_to, far - et[i] - qd[i]);
+      }
+      if (!moves) {
+        for (int j = 0; j < n; ++j) {
+          dqf[j] = from[j] - ws_.cache_q[j];
+          dqt[j] = to[j] - ws_.cache_q[j];
+        }
+        moves = true;
+      }
+      double rem = qd[i];
+      const double* li = lever_.data() + i;
+      const double* pi = ws_.posture.data() + i;
+      for (int j = 0; j < n; ++j, li += nl, pi += nl) {
+        const double aj = a[j];
+        rem += li[0] * (0.5 * aj * aj) + pi[0] * (aj * aj * aj / 6.0);
+      }
+      const Eigen::Index base = static_cast<Eigen::Index>(i) * kPlanes * 2;
+      for (int k = 0; k < 2 * ws_.plane_count[i]; ++k) {
+        const double* g = ws_.plane_slope.data() + (base + k) * n;
+        const double h = ws_.plane_off[base + k];
+        double lf = 0.0, lt = 0.0;
+        for (int j = 0; j < n; ++j) {
+          lf += g[j] * dqf[j];
+          lt += g[j] * dqt[j];
+        }
+        if (!(h + minOf(lf, lt) - rem > margin)) return false;
+        lb_to = minOf(lb_to, h + lt - rem);
+      }
+    }
+    at_to = lb_to;
+    return true;
   }
 
   // Links closer than this get exact values at a refresh. Above twice the certificate margin,
@@ -594,10 +724,20 @@ double SceneContactModel::step(ContactWorkspace& base,
     }
     if (!free) {
       double worst = kInf;
+      bool entries = false;
       if (!st.probeFails()) {
         st.entryCheck(worst, at_to);
         e_to = &ws.e_to;
+        entries = true;
         free = worst > margin;
+      }
+      if (!free && ws.planes_valid) {  // the directional certificate (Stepper::planeCheck)
+        if (!entries) {
+          st.entryCheck(worst, at_to);
+          e_to = &ws.e_to;
+        }
+        free = st.planeCheck(from, to, at_to);
+        if (free) ++ws.counters.plane_certified;
       }
       if (free && !ws.normalised) s_to = kInf;  // no one-row form to continue with
     }

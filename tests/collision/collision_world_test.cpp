@@ -18,6 +18,7 @@ namespace imitate {
 namespace {
 
 constexpr double kTol = 1e-6;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A one-joint "arm" whose single link is the capsule a-b of `radius` (a sphere when a == b),
 // at q = 0, so a test can put a link exactly where it wants.
@@ -516,6 +517,75 @@ TEST(CollisionWorldTest, BroadPhaseSkipsFarObstacles) {
   EXPECT_EQ(ws3.broadPhaseRebuilds(), w.linkCount());
   EXPECT_EQ(ws3.pairTests(),
             static_cast<long>(w.linkCount()) * w.obstacleCount() + w.selfPairCount());
+}
+
+// CollisionWorld::linkPlanes: every plane bounds its link's signed distance to its obstacle
+// from below, at the posture and, less the contact model's remainder
+//   R = sum_j a_j sum_{k > j} L(i, k) a_k + sum_j L(i, j) a_j^2 / 2 + sum_j P(i, j) a_j^3 / 6
+// (a = |dq|, L = leverArms(), P = postureLevers at the posture), after any joint move dq: checked
+// against the exact (cull off, FCL) clearances of the moved arm, for the HOAP-3 among a box, a
+// plate, a sphere and a capsule, and for the Panda in its scene. For small moves the bound is
+// also close to the truth (first order: the slopes are the derivatives).
+TEST(CollisionWorldTest, LinkPlanesBoundTheMovedLinks) {
+  Scene hoap = Scene::paperDefault();
+  hoap.obstacles.push_back(Obstacle::sphere("ball", Eigen::Vector3d(0.15, -0.2, -0.05), 0.03));
+  hoap.obstacles.push_back(Obstacle::capsule("rod", Eigen::Vector3d(0.1, -0.1, 0.05), 0.015, 0.2,
+                                             Eigen::Vector3d(0.3, 1.2, 0.0)));
+  for (const Scene& scene : {hoap, Scene::builtin("panda")}) {
+    const CollisionWorld w(scene);
+    const int n = w.arm().dof(), nl = w.linkCount(), m = w.obstacleCount();
+    ASSERT_LT(m, CollisionWorldOptions{}.broad_phase_min_obstacles);
+    CollisionWorkspace ws(w), exact(w);
+    const Eigen::MatrixXd& L = w.leverArms();
+    Eigen::MatrixXd P(w.clearanceCount(), n);
+    Eigen::VectorXd d(w.clearanceCount());
+    std::vector<double> off(2 * m * nl), slope(2 * m * n * nl);
+    Rng rng(7);
+    long checked = 0, close = 0, small = 0;
+    for (int postures = 0; postures < 40;) {
+      const Eigen::VectorXd q0 = randomPosture(w.arm(), rng);
+      if (w.collides(q0, exact, {false, false})) continue;
+      ++postures;
+      w.postureLevers(q0, ws, P);
+      std::vector<int> planes(nl);
+      for (int i = 0; i < nl; ++i) {
+        double far = 0.0;
+        planes[i] = w.linkPlanes(q0, ws, i, kInf, m, off.data() + 2 * m * i,
+                                 slope.data() + 2 * m * n * i, far);
+        ASSERT_EQ(planes[i], m) << scene.arm_name << " link " << i;  // all, as every one is free
+        EXPECT_EQ(far, kInf);
+      }
+      for (int trial = 0; trial < 20; ++trial) {
+        const double scale = trial < 10 ? 0.005 : 0.2;
+        Eigen::VectorXd dq(n);
+        for (int j = 0; j < n; ++j) dq[j] = rng.uniform(-scale, scale);
+        w.linkClearances(q0 + dq, exact, kInf, true, d, {false, false});
+        for (int i = 0; i < nl; ++i) {
+          double rem = 0.0;
+          for (int j = 0; j < n; ++j) {
+            const double a = std::abs(dq[j]);
+            for (int k = j + 1; k < n; ++k) rem += a * L(i, k) * std::abs(dq[k]);
+            rem += L(i, j) * a * a / 2.0 + P(i, j) * a * a * a / 6.0;
+          }
+          double bound = kInf;
+          for (int r = 0; r < 2 * planes[i]; ++r) {
+            const double* g = slope.data() + static_cast<long>(2 * m * i + r) * n;
+            bound = std::min(bound,
+                             off[2 * m * i + r] + Eigen::Map<const Eigen::VectorXd>(g, n).dot(dq));
+          }
+          bound -= rem;
+          ASSERT_LE(bound, d[i] + 1e-6) << scene.arm_name << " link " << i << " scale " << scale;
+          ++checked;
+          if (scale < 0.01) {
+            ++small;
+            close += d[i] - bound < 1e-3;
+          }
+        }
+      }
+    }
+    EXPECT_GT(checked, 1000) << scene.arm_name;
+    EXPECT_GT(close, small * 9 / 10) << scene.arm_name;
+  }
 }
 
 TEST(CollisionWorldTest, MisuseThrows) {

@@ -421,6 +421,68 @@ TEST(SceneContactTest, DsRolloutsInThePaperSceneNeverEnterAnObstacle) {
 }
 
 // The same rollouts with culling off, or with FCL deciding every pair, or on other threads.
+// The directional certificate (ContactOptions::plane_certificate) changes no answer: walks
+// from every start of the paper scene (with a sphere and a capsule added) toward the goal, with
+// noise, step for step with it on and off give the same fractions and contacts. The steps only
+// the planes proved free are free on a fine grid, their clearance is a lower bound of the
+// exact one, and with the planes fewer steps need a refresh (here most steps push against an
+// obstacle, where neither certificate helps).
+TEST(SceneContactTest, PlaneCertificateChangesNoAnswer) {
+  Scene scene = Scene::paperDefault();
+  scene.obstacles.push_back(Obstacle::sphere("ball", Eigen::Vector3d(0.16, -0.12, -0.1), 0.02));
+  scene.obstacles.push_back(Obstacle::capsule("rod", Eigen::Vector3d(0.12, -0.16, -0.05), 0.01,
+                                              0.12, Eigen::Vector3d(0.0, 1.3, 0.4)));
+  const auto world = std::make_shared<CollisionWorld>(scene);
+  ASSERT_LT(world->obstacleCount(), CollisionWorldOptions{}.broad_phase_min_obstacles);
+  ContactOptions off;
+  off.plane_certificate = false;
+  const SceneContactModel with(world), without(world, off);
+  auto ws_with = with.makeWorkspace(), ws_without = without.makeWorkspace();
+  CollisionWorkspace cw(*world);
+  Eigen::VectorXd exact(world->clearanceCount());
+  const JointLimits& lim = scene.arm.limits();
+  const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
+  Rng rng(5);
+  long steps = 0, cuts = 0, by_planes = 0;
+  for (const Eigen::VectorXd& start : scene.task.startPostures(scene.arm)) {
+    for (int walk = 0; walk < 2; ++walk) {
+      Eigen::VectorXd q = start;
+      ASSERT_EQ(with.clearance(*ws_with, q), without.clearance(*ws_without, q));
+      for (int t = 0; t < 120; ++t) {
+        Eigen::VectorXd to = q + 0.04 * (goal - q);
+        for (int j = 0; j < to.size(); ++j)
+          to[j] = std::clamp(to[j] + 0.01 * rng.normal(), lim.lower[j], lim.upper[j]);
+        const long planes_before = SceneContactModel::counters(*ws_with).plane_certified;
+        StepContact a, b;
+        const double sa = with.step(*ws_with, q, to, a);
+        const double sb = without.step(*ws_without, q, to, b);
+        ASSERT_EQ(sa, sb) << steps;
+        ASSERT_EQ(a.contact, b.contact) << steps;
+        ++steps;
+        cuts += a.contact;
+        if (SceneContactModel::counters(*ws_with).plane_certified > planes_before) {
+          ++by_planes;
+          ASSERT_EQ(sa, 1.0);
+          for (int k = 1; k <= 8; ++k)
+            ASSERT_FALSE(world->collides(lerp(q, to, k / 8.0), cw)) << steps;
+          world->linkClearances(to, cw, kInf, true, exact);
+          ASSERT_LE(a.clearance, exact.minCoeff() + 1e-6) << steps;
+        }
+        q = lerp(q, to, sa);
+      }
+    }
+  }
+  const ContactCounters& c_with = SceneContactModel::counters(*ws_with);
+  const ContactCounters& c_without = SceneContactModel::counters(*ws_without);
+  EXPECT_GT(cuts, 50);
+  EXPECT_GT(by_planes, steps / 10);
+  EXPECT_EQ(c_without.plane_certified, 0);
+  EXPECT_LT(c_with.refreshes, c_without.refreshes * 9 / 10);
+  std::cout << steps << " steps, " << cuts << " cut, " << by_planes
+            << " proved free by the planes; refreshes " << c_with.refreshes << " against "
+            << c_without.refreshes << "\n";
+}
+
 TEST(SceneContactTest, OptionsAndThreadsDoNotChangeRollouts) {
   const Scene scene = Scene::paperDefault();
   const auto world = std::make_shared<CollisionWorld>(scene);

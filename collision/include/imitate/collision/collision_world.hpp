@@ -230,6 +230,24 @@ class CollisionWorld {
   /// both alike. Allocation-free.
   void postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws,
                      Eigen::Ref<Eigen::MatrixXd> out) const;
+  /// Separating half-spaces of link i (a sphere or capsule link) at posture q (dim n, rad), for
+  /// a directional certificate of the moves from q (the contact model's, scene_contact.hpp).
+  /// For each obstacle (at most `max_planes`, the nearest) whose cheap bound at q is below
+  /// `horizon`, a unit normal u and a point c with the obstacle inside {x : u.(x - c) <= 0}
+  /// (c is the obstacle's point nearest a point of the link's core; convexity does the rest),
+  /// written as the plane's signed offsets `offsets[2p + e]` = u.(E_e - c) - radius of the core's
+  /// two ends E_0, E_1 (the same point twice for a sphere) and their slopes
+  /// `slopes[(2p + e) n + j]` = u.(d E_e / d q_j) at q (the joint's axis crossed with the end's
+  /// offset from it; the axis itself for a prismatic joint). Every point of the core stays on the
+  /// far side by at least the smaller end's offset, so for a move dq the link's signed distance to
+  /// the obstacle is at least min_e (offsets + slopes . dq) less the linearisation's remainder
+  /// (see SceneContactModel). `far` gets the smallest cheap bound over the obstacles without a
+  /// plane (+inf when there are none). Returns the number of planes, or -1 when the link has no
+  /// such form here: a box or cylinder link, a world that uses the broad phase, or an obstacle
+  /// below the horizon that the link's core meets. Allocation-free.
+  int linkPlanes(const Eigen::Ref<const Eigen::VectorXd>& q, CollisionWorkspace& ws, int i,
+                 double horizon, int max_planes, double* offsets, double* slopes,
+                 double& far) const;
   /// As linkClearances, for the links whose known lower bound `bounds[i]` (at q, m) is below
   /// `horizon`; the others keep theirs (and when none is below, not even forward kinematics
   /// runs). The contact model refreshes its clearance cache with it.

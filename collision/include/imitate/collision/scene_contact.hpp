@@ -65,16 +65,24 @@ struct ContactOptions {
   double refresh_steps = 5.0;
   /// Safety margin of the clearance certificates [m], above FCL's distance error.
   double certify_margin = 1e-5;
+  /// When the lever bound cannot prove a step free, try the directional certificate before a
+  /// refresh: the separating planes between each near link and obstacle at the cache posture
+  /// (CollisionWorld::linkPlanes) and how fast the step moves the link toward each, to first
+  /// order plus a bounded remainder. A link gliding past an obstacle moves little toward it, so
+  /// near obstacles most steps need no refresh. Answers do not depend on it (only the refresh
+  /// counts and the lower bounds above exact_band do).
+  bool plane_certificate = true;
   bool isValid(std::string* error) const;
 };
 
 /// What a workspace's steps did (for tests and benchmarks).
 struct ContactCounters {
-  long steps = 0;      ///< step() calls
-  long certified = 0;  ///< steps proved free by the cached clearance, with no query
-  long refreshes = 0;  ///< clearance refreshes (bounds, closed forms, FCL where needed)
-  long samples = 0;    ///< sub-postures checked with a collide query (sweep, probe, bisection)
-  long cuts = 0;       ///< steps a block cut short
+  long steps = 0;            ///< step() calls
+  long certified = 0;        ///< steps proved free by the cached clearance, with no query
+  long plane_certified = 0;  ///< of those, the steps only the separating planes proved free
+  long refreshes = 0;        ///< clearance refreshes (bounds, closed forms, FCL where needed)
+  long samples = 0;  ///< sub-postures checked with a collide query (sweep, probe, bisection)
+  long cuts = 0;     ///< steps a block cut short
 };
 
 class SceneContactModel : public ContactModel {
