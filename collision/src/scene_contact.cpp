@@ -47,6 +47,7 @@ bool ContactOptions::isValid(std::string* error) const {
     return fail("ContactOptions.refresh_steps must be >= 1");
   if (!(certify_margin >= 0.0 && std::isfinite(certify_margin)))
     return fail("ContactOptions.certify_margin must be >= 0 m");
+  if (plane_max_entries < 0) return fail("ContactOptions.plane_max_entries must be >= 0");
   return true;
 }
 
@@ -425,7 +426,7 @@ class Stepper {
   // The separating planes of the fresh cache at q (see the workspace), for the links with an
   // entry below the horizon (the others are left to the lever bounds).
   void makePlanes(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon) {
-    ws_.planes_valid = o_.plane_certificate;
+    ws_.planes_valid = o_.plane_certificate && ws_.nl <= o_.plane_max_entries;
     if (!ws_.planes_valid) return;
     constexpr int kPlanes = SceneContactWorkspace::kPlanes;
     const Eigen::Index n = ws_.n;

@@ -72,6 +72,13 @@ struct ContactOptions {
   /// near obstacles most steps need no refresh. Answers do not depend on it (only the refresh
   /// counts and the lower bounds above exact_band do).
   bool plane_certificate = true;
+  /// The directional certificate is tried only in worlds with at most this many clearance
+  /// entries (CollisionWorld::clearanceCount(): links and self pairs), as it needs the
+  /// per-entry lever bound of every entry first. Measured (callgrind, instructions per rollout,
+  /// 64 rollouts): the HOAP-3's 3 links on the paper scene gain (start 18: 481k -> 430k), the
+  /// Panda's 41 entries (13 links, 28 self pairs) lose at its slowest start (23: 614k -> 677k),
+  /// so the Panda does without it.
+  int plane_max_entries = 8;
   bool isValid(std::string* error) const;
 };
 
