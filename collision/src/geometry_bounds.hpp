@@ -56,10 +56,34 @@ inline SegmentSegmentNearest segmentSegmentNearest(const Eigen::Vector3d& a,
   return {s, t, w + s * u - t * v};
 }
 
-/// Distance between the segments [a, b] and [c, d] (degenerate segments allowed).
+/// Distance between the segments [a, b] and [c, d] (degenerate segments allowed): the norm of
+/// segmentSegmentNearest's gap, by the same arithmetic, written out so that the hot path
+/// (culling, self pairs) keeps everything in registers.
 inline double segmentSegmentDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                      const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
-  return segmentSegmentNearest(a, b, c, d).gap.norm();
+  constexpr double kTiny = 1e-300;
+  const Eigen::Vector3d u = b - a, v = d - c, w = a - c;
+  const double A = u.squaredNorm(), B = u.dot(v), C = v.squaredNorm();
+  const double D = u.dot(w), E = v.dot(w);
+  double s = 0.0, t = 0.0;
+  if (A <= kTiny && C <= kTiny) return w.norm();
+  if (A <= kTiny) {
+    t = std::clamp(E / C, 0.0, 1.0);
+  } else if (C <= kTiny) {
+    s = std::clamp(-D / A, 0.0, 1.0);
+  } else {
+    const double denom = A * C - B * B;  // >= 0; 0 for parallel segments
+    s = denom > 1e-14 * A * C ? std::clamp((B * E - C * D) / denom, 0.0, 1.0) : 0.0;
+    t = (B * s + E) / C;
+    if (t < 0.0) {
+      t = 0.0;
+      s = std::clamp(-D / A, 0.0, 1.0);
+    } else if (t > 1.0) {
+      t = 1.0;
+      s = std::clamp((B - D) / A, 0.0, 1.0);
+    }
+  }
+  return (w + s * u - t * v).norm();
 }
 
 /// Distance between the axis-aligned box [lo, hi] and the box [-half, half] (same frame).
@@ -85,8 +109,10 @@ struct SegmentBoxNearest {
   double squared;
   double t;
 };
-inline SegmentBoxNearest segmentBoxNearest(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                                           const Eigen::Vector3d& half) {
+// (With kArg false, t is not tracked: the distance's hot path keeps a branch-free minimum.)
+template <bool kArg>
+inline SegmentBoxNearest segmentBoxPieces(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                          const Eigen::Vector3d& half) {
   const Eigen::Vector3d d = b - a;
   double t[8];
   int n = 0;
@@ -131,19 +157,27 @@ inline SegmentBoxNearest segmentBoxNearest(const Eigen::Vector3d& a, const Eigen
       const double e = off[k] + ts * d[k];
       f += e * e;
     }
-    if (f < best) {
-      best = f;
-      arg = ts;
+    if constexpr (kArg) {
+      if (f < best) {
+        best = f;
+        arg = ts;
+      }
+    } else {
+      best = std::min(best, f);
     }
   }
   return {best, arg};
+}
+inline SegmentBoxNearest segmentBoxNearest(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                           const Eigen::Vector3d& half) {
+  return segmentBoxPieces<true>(a, b, half);
 }
 
 /// Distance between the segment [a, b] and the box [-half, half] (same frame); 0 when they
 /// meet.
 inline double segmentBoxDistance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                                  const Eigen::Vector3d& half) {
-  return std::sqrt(segmentBoxNearest(a, b, half).squared);
+  return std::sqrt(segmentBoxPieces<false>(a, b, half).squared);
 }
 
 }  // namespace imitate::detail

@@ -312,10 +312,12 @@ class Stepper {
       std::copy(ws_.full_probe, ws_.full_probe + SceneContactWorkspace::kProbes, ws_.probe);
       ws_.probes = ws_.full_probes;
       ws_.planes_valid = ws_.full_planes_valid;
-      ws_.plane_count = ws_.full_plane_count;
-      ws_.plane_far = ws_.full_plane_far;
-      ws_.plane_off = ws_.full_plane_off;
-      ws_.plane_slope = ws_.full_plane_slope;
+      if (ws_.planes_valid) {  // (only then: the Panda's slopes alone are 4 KB)
+        ws_.plane_count = ws_.full_plane_count;
+        ws_.plane_far = ws_.full_plane_far;
+        ws_.plane_off = ws_.full_plane_off;
+        ws_.plane_slope = ws_.full_plane_slope;
+      }
       ws_.cache_q = q;
       ws_.cache_valid = true;
       ws_.last_to = q;
@@ -338,10 +340,12 @@ class Stepper {
     std::copy(ws_.probe, ws_.probe + SceneContactWorkspace::kProbes, ws_.full_probe);
     ws_.full_probes = ws_.probes;
     ws_.full_planes_valid = ws_.planes_valid;
-    ws_.full_plane_count = ws_.plane_count;
-    ws_.full_plane_far = ws_.plane_far;
-    ws_.full_plane_off = ws_.plane_off;
-    ws_.full_plane_slope = ws_.plane_slope;
+    if (ws_.planes_valid) {
+      ws_.full_plane_count = ws_.plane_count;
+      ws_.full_plane_far = ws_.plane_far;
+      ws_.full_plane_off = ws_.plane_off;
+      ws_.full_plane_slope = ws_.plane_slope;
+    }
     return c;
   }
 
@@ -426,7 +430,9 @@ class Stepper {
   // The separating planes of the fresh cache at q (see the workspace), for the links with an
   // entry below the horizon (the others are left to the lever bounds).
   void makePlanes(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon) {
-    ws_.planes_valid = o_.plane_certificate && ws_.nl <= o_.plane_max_entries;
+    // (linkPlanes makes none in a world that uses the broad phase.)
+    ws_.planes_valid = o_.plane_certificate && ws_.nl <= o_.plane_max_entries &&
+                       world_.obstacleCount() < world_.options().broad_phase_min_obstacles;
     if (!ws_.planes_valid) return;
     constexpr int kPlanes = SceneContactWorkspace::kPlanes;
     const Eigen::Index n = ws_.n;
