@@ -144,14 +144,23 @@ struct CollisionWorld::Impl {
   // The tightest closed form of pair (i, j): cheapBound, except for a capsule against a box,
   // where the exact segment-box distance gives the exact signed distance while the segment
   // stays outside the box (and certain overlap when it enters).
+  // With `nearest_t`, a capsule against a box also gives the parameter of the segment's point
+  // nearest the box there (detail::segmentBoxNearest; the value is the same either way).
   ClosedForm closedForm(int i, int j, const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                        double cheap) const {
+                        double cheap, double* nearest_t = nullptr) const {
     // (A general link's cheap bound is only its bounding capsule's: never exact here.)
     const Obs& o = obs[j];
     if (links[i].general) return {cheap, false, false};
     if (o.type != ShapeType::kBox || links[i].sphere) return {cheap, true, cheap < 0.0};
-    const double seg =
-        detail::segmentBoxDistance(o.rot_t * (a - o.center), o.rot_t * (b - o.center), o.half);
+    const Eigen::Vector3d la = o.rot_t * (a - o.center), lb = o.rot_t * (b - o.center);
+    double seg;
+    if (nearest_t) {
+      const detail::SegmentBoxNearest near = detail::segmentBoxNearest(la, lb, o.half);
+      seg = std::sqrt(near.squared);
+      *nearest_t = near.t;
+    } else {
+      seg = detail::segmentBoxDistance(la, lb, o.half);
+    }
     if (seg > 0.0) {
       const double v = seg - links[i].radius;
       return {v, true, v < 0.0};
@@ -384,6 +393,10 @@ struct CollisionWorkspace::Impl {
         victim(world->links.size(), 0) {
     axis_world.resize(world->arm.dof());
     origin_world.resize(world->arm.dof());
+    if (static_cast<int>(world->obs.size()) < world->options.broad_phase_min_obstacles) {
+      nearest.assign(world->links.size() * world->obs.size(), 0.0);
+      nearest_stamp.assign(nearest.size(), -1);
+    }
     for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
     for (const auto& l : world->links)
       links.push_back(std::make_unique<fcl::CollisionObjectd>(l.geometry));
@@ -414,6 +427,7 @@ struct CollisionWorkspace::Impl {
     prepared_q = q;
     prepared = true;
     axes_ready = false;
+    ++stamp;
     for (size_t i = 0; i < a.size(); ++i) {
       const CollisionWorld::Impl::Link& l = world->links[i];
       const Eigen::Isometry3d& frame = l.body < 0 ? world->arm.base() : arm.frames[l.body];
@@ -770,7 +784,7 @@ struct CollisionWorkspace::Impl {
           if (bounds[j] > best + margin) return;  // cannot beat or tie the best
           if (bounds[j] >= horizon) return take(bounds[j], j, false);  // far: the bound will do
           const CollisionWorld::Impl::ClosedForm cf =
-              world->closedForm(i, j, a[i], b[i], bounds[j]);
+              world->closedForm(i, j, a[i], b[i], bounds[j], nearestT(i, j));
           if (cf.value > best + margin) return;
           if (cf.value >= horizon) return take(cf.value, j, false);
           if (closed_form && cf.exact) return take(cf.value, j, false);
@@ -798,6 +812,25 @@ struct CollisionWorkspace::Impl {
   // The joints' axes and origins in world coordinates at the prepared posture (linkPlanes),
   // made on first use (axes_ready).
   bool axes_ready = false;
+  // Per link and box obstacle: the parameter of the link segment's point nearest the box, as
+  // the closed form found it at the prepared posture (linkPlanes reuses it): valid where
+  // nearest_stamp equals stamp, which each new posture advances. Kept once linkPlanes has run
+  // (track_nearest), in worlds without the broad phase (the only ones it serves).
+  long stamp = 0;
+  bool track_nearest = false;
+  std::vector<double> nearest;
+  std::vector<long> nearest_stamp;
+  double* nearestT(int i, int j) {
+    if (!track_nearest) return nullptr;
+    const size_t k = static_cast<size_t>(i) * world->obs.size() + j;
+    nearest_stamp[k] = stamp;
+    return &nearest[k];
+  }
+  const double* knownNearestT(int i, int j) const {
+    if (!track_nearest) return nullptr;
+    const size_t k = static_cast<size_t>(i) * world->obs.size() + j;
+    return nearest_stamp[k] == stamp ? &nearest[k] : nullptr;
+  }
   std::vector<Eigen::Vector3d> axis_world, origin_world;
   void prepareAxes() {
     if (axes_ready) return;
@@ -1060,6 +1093,7 @@ int CollisionWorld::linkPlanes(const Eigen::Ref<const Eigen::VectorXd>& q, Colli
   if (l.general || m >= impl_->options.broad_phase_min_obstacles) return -1;
   w.prepare(q);
   w.prepareAxes();
+  w.track_nearest = !w.nearest.empty();
   const Eigen::Vector3d& e0 = w.a[i];
   const Eigen::Vector3d& e1 = l.sphere ? w.a[i] : w.b[i];
   double* bounds = w.bounds.data();
@@ -1098,7 +1132,8 @@ int CollisionWorld::linkPlanes(const Eigen::Ref<const Eigen::VectorXd>& q, Colli
       }
       case ShapeType::kBox: {
         const Eigen::Vector3d la = o.rot_t * (e0 - o.center), lb = o.rot_t * (e1 - o.center);
-        const double t = detail::segmentBoxNearest(la, lb, o.half).t;
+        const double* known = w.knownNearestT(i, j);  // (the refresh's closed form found it)
+        const double t = known ? *known : detail::segmentBoxNearest(la, lb, o.half).t;
         const Eigen::Vector3d pl = la + t * (lb - la);
         const Eigen::Vector3d cl = pl.cwiseMax(-o.half).cwiseMin(o.half);  // the box's nearest
         const Eigen::Vector3d d = pl - cl;

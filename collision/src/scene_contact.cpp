@@ -732,7 +732,8 @@ double SceneContactModel::step(ContactWorkspace& base,
     if (!free) {
       double worst = kInf;
       bool entries = false;
-      if (!st.probeFails()) {
+      // (With planes, the per-entry sums are needed either way: no probe first.)
+      if (ws.planes_valid || !st.probeFails()) {
         st.entryCheck(worst, at_to);
         e_to = &ws.e_to;
         entries = true;

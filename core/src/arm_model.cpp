@@ -125,6 +125,34 @@ std::vector<std::string> ArmModel::jointNames() const {
   return names;
 }
 
+namespace {
+
+// k when `axis` is exactly the unit vector e_k, else -1.
+int unitAxis(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k)
+    if (axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0) return k;
+  return -1;
+}
+
+// pose.rotate(Eigen::AngleAxisd(angle, e_k)) with the same values, without the general rotation
+// matrix and product: Eigen's matrix for e_k has (+)0 off the plane of rotation and (1 - c) + c on
+// the axis, so each column of the product is Eigen's own sum of one or two products (plus exact
+// zeros). With a, b the other two axes in cyclic order: a' = a c + b s, b' = b c - a s, k' = k one.
+void rotateAboutUnitAxis(Eigen::Isometry3d& pose, int k, double angle) {
+  const double s = std::sin(angle), c = std::cos(angle);
+  const double one = (1.0 - c) + c;
+  auto m = pose.linear();
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  for (int r = 0; r < 3; ++r) {
+    const double la = m(r, a), lb = m(r, b);
+    m(r, a) = la * c + lb * s;
+    m(r, b) = lb * c + la * -s;
+    m(r, k) = m(r, k) * one;
+  }
+}
+
+}  // namespace
+
 void ArmModel::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, ArmData& data) const {
   checkSize("ArmModel::forwardKinematics q", dof(), q.size());
   Eigen::Isometry3d pose = base_;
@@ -133,7 +161,12 @@ void ArmModel::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, Arm
     pose.translate(j.offset);
     if (rotated_[i]) pose.rotate(j.rotation);
     if (j.type == JointType::kRevolute) {
-      pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
+      const int k = unitAxis(j.axis);
+      if (k >= 0) {
+        rotateAboutUnitAxis(pose, k, q[i]);
+      } else {
+        pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
+      }
     } else {
       pose.translate(q[i] * j.axis);
     }
