@@ -89,18 +89,26 @@ bool Obstacle::isValid(std::string* error) const {
     return false;
   };
   if (name.empty()) return fail("name must not be empty");
+  const std::string limit =
+      " (at most " + std::to_string(static_cast<int>(kMaxSceneExtent)) + " m)";
   if (!center.allFinite()) return fail("center must be finite");
+  if (center.cwiseAbs().maxCoeff() > kMaxSceneExtent)
+    return fail("center must lie within the scene's extent" + limit);
   if (!rpy.allFinite()) return fail("rpy must be finite");
   switch (type) {
     case ShapeType::kBox:
       if (!(size.allFinite() && size.minCoeff() > 0.0)) return fail("size must be positive");
+      if (size.maxCoeff() > kMaxSceneExtent) return fail("size is too large" + limit);
       break;
     case ShapeType::kSphere:
       if (!(std::isfinite(radius) && radius > 0.0)) return fail("radius must be positive");
+      if (radius > kMaxSceneExtent) return fail("radius is too large" + limit);
       break;
     case ShapeType::kCapsule:
       if (!(std::isfinite(radius) && radius > 0.0)) return fail("radius must be positive");
       if (!(std::isfinite(length) && length > 0.0)) return fail("length must be positive");
+      if (radius > kMaxSceneExtent || length > kMaxSceneExtent)
+        return fail("radius and length must not be too large" + limit);
       break;
   }
   return true;

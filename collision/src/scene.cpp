@@ -132,12 +132,23 @@ void checkScene(const Scene& scene, const FieldLocator& where) {
     if (!names.insert(o.name).second) fail(field + ".name", "duplicate name '" + o.name + "'");
   }
   const ReachingTask& task = scene.task;
+  const std::string extent =
+      "must lie within " + std::to_string(static_cast<int>(kMaxSceneExtent)) + " m of the origin";
+  if (!(scene.arm.base().translation().cwiseAbs().maxCoeff() <= kMaxSceneExtent))
+    fail("arm.base.position", extent);
   if (!task.box_center.allFinite()) fail("box.center", "must be finite");
+  if (task.box_center.cwiseAbs().maxCoeff() > kMaxSceneExtent) fail("box.center", extent);
   if (!(task.box_size.allFinite() && task.box_size.minCoeff() > 0.0))
     fail("box.size", "must be positive, got " + fmt(task.box_size));
+  if (task.box_size.maxCoeff() > kMaxSceneExtent)
+    fail("box.size", "is too large (at most " + std::to_string(static_cast<int>(kMaxSceneExtent)) +
+                         " m), got " + fmt(task.box_size));
   if (!task.target.allFinite()) fail("target", "must be finite");
+  if (task.target.cwiseAbs().maxCoeff() > kMaxSceneExtent) fail("target", extent);
   if (scene.table_height && !std::isfinite(*scene.table_height))
     fail("table.height", "must be finite");
+  if (scene.table_height && std::abs(*scene.table_height) > kMaxSceneExtent)
+    fail("table.height", extent);
   if (task.start_postures.empty() && task.start_points.empty() && task.line_count < 1)
     fail("starts.line.count", "must be >= 1");
   if (task.rest.size() != scene.arm.dof())

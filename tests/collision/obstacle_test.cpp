@@ -72,3 +72,25 @@ TEST(ObstacleTest, ValidationNamesTheProblem) {
 
 }  // namespace
 }  // namespace imitate
+
+namespace imitate {
+namespace {
+
+// Sizes and positions beyond kMaxSceneExtent are refused by name (a 1e26 m box, found by the
+// scene_yaml fuzzer, made FCL's GJK throw inside a distance query).
+TEST(ObstacleTest, AbsurdExtentsAreRefused) {
+  std::string why;
+  EXPECT_TRUE(
+      Obstacle::box("b", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 9000.0, 0.1)).isValid(&why))
+      << why;
+  EXPECT_FALSE(
+      Obstacle::box("b", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.1, 1e26, 0.1)).isValid(&why));
+  EXPECT_NE(why.find("obstacle 'b': size is too large"), std::string::npos) << why;
+  EXPECT_FALSE(Obstacle::sphere("s", Eigen::Vector3d(0.0, 2e4, 0.0), 0.1).isValid(&why));
+  EXPECT_NE(why.find("center"), std::string::npos) << why;
+  EXPECT_FALSE(Obstacle::capsule("c", Eigen::Vector3d::Zero(), 0.1, 1e5).isValid(&why));
+  EXPECT_NE(why.find("length"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace imitate

@@ -18,6 +18,10 @@ ShapeType parseShapeType(const std::string& name);
 /// x, then y, then z), the URDF convention.
 Eigen::Matrix3d rpyToRotation(const Eigen::Vector3d& rpy);
 
+/// The largest coordinate or size a scene's geometry may have [m]: beyond it FCL's GJK fails
+/// (a 1e26 m box made it throw inside a distance query), and no robot scene comes near it.
+inline constexpr double kMaxSceneExtent = 1e4;
+
 struct Obstacle {
   std::string name;  ///< unique within a scene
   ShapeType type = ShapeType::kBox;
@@ -37,7 +41,8 @@ struct Obstacle {
   Eigen::Isometry3d pose() const;
   /// Radius of the smallest sphere about `center` that holds the shape [m].
   double boundingRadius() const;
-  /// Checks a non-empty name, finite numbers and positive sizes of the fields the type uses.
+  /// Checks a non-empty name, finite numbers and positive sizes of the fields the type uses, all
+  /// within kMaxSceneExtent.
   bool isValid(std::string* error) const;
 
   bool operator==(const Obstacle& other) const;
