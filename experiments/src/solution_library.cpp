@@ -4,8 +4,10 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <tuple>
@@ -181,7 +183,15 @@ SolutionLibrary SolutionLibrary::parse(const std::string& text, const std::strin
       s.features = j.at("features").get<std::vector<double>>();
       s.start = j.value("start", std::vector<double>());
       s.means = j.at("means").get<std::vector<double>>();
-      s.trials = j.value("trials", 0L);
+      if (j.contains("trials")) {
+        // (A number too large for an integer parses as a double, whose cast would overflow.)
+        const auto& t = j.at("trials");
+        if (!t.is_number_integer() ||
+            (t.is_number_unsigned() &&
+             t.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<long>::max())))
+          throw InputError(where + ": \"trials\" must be a whole number that fits a long");
+        s.trials = t.get<long>();
+      }
       s.verified = j.value("verified", false);
     } catch (const InputError&) {
       throw;
