@@ -731,19 +731,13 @@ double SceneContactModel::step(ContactWorkspace& base,
     }
     if (!free) {
       double worst = kInf;
-      bool entries = false;
       // (With planes, the per-entry sums are needed either way: no probe first.)
       if (ws.planes_valid || !st.probeFails()) {
         st.entryCheck(worst, at_to);
         e_to = &ws.e_to;
-        entries = true;
         free = worst > margin;
       }
       if (!free && ws.planes_valid) {  // the directional certificate (Stepper::planeCheck)
-        if (!entries) {
-          st.entryCheck(worst, at_to);
-          e_to = &ws.e_to;
-        }
         free = st.planeCheck(from, to, at_to);
         if (free) ++ws.counters.plane_certified;
       }
