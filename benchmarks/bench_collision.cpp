@@ -220,6 +220,10 @@ void BM_Rollout(benchmark::State& state) {
   if (ws->contact) {
     const ContactCounters& c = SceneContactModel::counters(*ws->contact);
     state.counters["certified"] = static_cast<double>(c.certified) / std::max(1L, c.steps);
+    state.counters["steps/rollout"] = static_cast<double>(c.steps) / state.iterations();
+    state.counters["planes/rollout"] = static_cast<double>(c.plane_certified) / state.iterations();
+    state.counters["refresh/rollout"] = static_cast<double>(c.refreshes) / state.iterations();
+    state.counters["samples/rollout"] = static_cast<double>(c.samples) / state.iterations();
     state.counters["fcl/rollout"] =
         static_cast<double>(SceneContactModel::narrowPhaseCalls(*ws->contact)) / state.iterations();
   }
