@@ -183,6 +183,20 @@ std::vector<Eigen::MatrixXd> explorationNoise(const Problem& p, std::uint64_t se
   return noise;
 }
 
+// The contact model's work per rollout of a benchmark's workspace: the share of certified steps,
+// steps, steps only the directional certificate proved free, clearance refreshes, sweep samples
+// and FCL calls.
+void reportContactWork(benchmark::State& state, const ContactWorkspace& ws) {
+  const ContactCounters& c = SceneContactModel::counters(ws);
+  const auto per_rollout = [&](long v) { return static_cast<double>(v) / state.iterations(); };
+  state.counters["certified"] = static_cast<double>(c.certified) / std::max(1L, c.steps);
+  state.counters["steps/rollout"] = per_rollout(c.steps);
+  state.counters["planes/rollout"] = per_rollout(c.plane_certified);
+  state.counters["refresh/rollout"] = per_rollout(c.refreshes);
+  state.counters["samples/rollout"] = per_rollout(c.samples);
+  state.counters["fcl/rollout"] = per_rollout(SceneContactModel::narrowPhaseCalls(ws));
+}
+
 // Whole rollouts of the paper problem (learned default model, start `start`), the policy's
 // exploration drawn afresh for each of 64 pre-drawn rollouts, with or without the contact model.
 struct RolloutFixture {
@@ -218,14 +232,7 @@ void BM_Rollout(benchmark::State& state) {
   state.counters["rollouts/s"] =
       benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
   if (ws->contact) {
-    const ContactCounters& c = SceneContactModel::counters(*ws->contact);
-    state.counters["certified"] = static_cast<double>(c.certified) / std::max(1L, c.steps);
-    state.counters["steps/rollout"] = static_cast<double>(c.steps) / state.iterations();
-    state.counters["planes/rollout"] = static_cast<double>(c.plane_certified) / state.iterations();
-    state.counters["refresh/rollout"] = static_cast<double>(c.refreshes) / state.iterations();
-    state.counters["samples/rollout"] = static_cast<double>(c.samples) / state.iterations();
-    state.counters["fcl/rollout"] =
-        static_cast<double>(SceneContactModel::narrowPhaseCalls(*ws->contact)) / state.iterations();
+    reportContactWork(state, *ws->contact);
   }
 }
 BENCHMARK(BM_Rollout)
@@ -346,12 +353,7 @@ void BM_PandaRollout(benchmark::State& state) {
       benchmark::Counter(1, benchmark::Counter::kIsIterationInvariantRate);
   if (checked) {
     state.counters["self_pairs"] = world->selfPairCount();
-    const ContactCounters& c = SceneContactModel::counters(*ws->contact);
-    state.counters["certified"] = static_cast<double>(c.certified) / std::max(1L, c.steps);
-    state.counters["refresh/rollout"] = static_cast<double>(c.refreshes) / state.iterations();
-    state.counters["samples/rollout"] = static_cast<double>(c.samples) / state.iterations();
-    state.counters["fcl/rollout"] =
-        static_cast<double>(SceneContactModel::narrowPhaseCalls(*ws->contact)) / state.iterations();
+    reportContactWork(state, *ws->contact);
   }
 }
 BENCHMARK(BM_PandaRollout)
