@@ -194,6 +194,7 @@ void reportContactWork(benchmark::State& state, const ContactWorkspace& ws) {
   state.counters["planes/rollout"] = per_rollout(c.plane_certified);
   state.counters["refresh/rollout"] = per_rollout(c.refreshes);
   state.counters["samples/rollout"] = per_rollout(c.samples);
+  state.counters["ahead/rollout"] = per_rollout(c.ahead_refreshes);
   state.counters["fcl/rollout"] = per_rollout(SceneContactModel::narrowPhaseCalls(ws));
 }
 

@@ -48,6 +48,10 @@ bool ContactOptions::isValid(std::string* error) const {
   if (!(certify_margin >= 0.0 && std::isfinite(certify_margin)))
     return fail("ContactOptions.certify_margin must be >= 0 m");
   if (plane_max_entries < 0) return fail("ContactOptions.plane_max_entries must be >= 0");
+  if (!(refresh_ahead >= 0.0 && std::isfinite(refresh_ahead)))
+    return fail("ContactOptions.refresh_ahead must be >= 0");
+  if (!(ahead_steps >= 0.0 && std::isfinite(ahead_steps)))
+    return fail("ContactOptions.ahead_steps must be >= 0");
   return true;
 }
 
@@ -97,7 +101,8 @@ class SceneContactWorkspace final : public ContactWorkspace {
         full_plane_count(links, -1),
         full_plane_far(links),
         full_plane_off(plane_off.size()),
-        full_plane_slope(plane_slope.size()) {
+        full_plane_slope(plane_slope.size()),
+        ahead_q(n) {
     cache_q.setZero();
     cache.setConstant(-kInf);
     posture.setZero();
@@ -175,6 +180,13 @@ class SceneContactWorkspace final : public ContactWorkspace {
   bool full_planes_valid = false;  // the kept full refresh's planes
   std::vector<int> full_plane_count;
   Eigen::VectorXd full_plane_far, full_plane_off, full_plane_slope;
+  // The refresh ahead (Stepper::refreshAhead): the steps the cache proved free since it was
+  // made, how far ahead it was made (0: at a step's end), whether the next failure may refresh
+  // ahead, and where.
+  int served = 0;
+  double ahead_m = 0.0;
+  bool ahead_ok = true;
+  Eigen::VectorXd ahead_q;
   ContactCounters counters;
 };
 
@@ -272,6 +284,11 @@ class Stepper {
   double refresh(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon, bool depth,
                  const Eigen::VectorXd* first_order = nullptr) {
     ++ws_.counters.refreshes;
+    // A cache made ahead that served fewer steps than it was made ahead by did not pay (the arm
+    // turned, or closed in on an obstacle): the next failure refreshes at the step's end.
+    if (ws_.ahead_m > 0.0 && ws_.served < ws_.ahead_m) ws_.ahead_ok = false;
+    ws_.ahead_m = 0.0;
+    ws_.served = 0;
     if (ws_.cache_valid) {
       // The old cache moved to q by the posture bound at the old cache posture.
       for (int j = 0; j < ws_.n; ++j) ws_.a_from[j] = std::abs(q[j] - ws_.cache_q[j]);
@@ -300,9 +317,12 @@ class Stepper {
   // the cache and all that follows from it depend on q (and the query switches and margin) alone;
   // the last such refresh is kept and restored for the same q.
   double fullRefresh(const Eigen::Ref<const Eigen::VectorXd>& q) {
+    ws_.ahead_m = 0.0;  // (a rollout's refreshes ahead do not depend on the one before)
+    ws_.ahead_ok = true;
     if (ws_.full_valid && identical(q, ws_.full_q) && ws_.full_cull == query_.cull &&
         ws_.full_closed_form == query_.closed_form && ws_.full_margin == o_.certify_margin) {
       ++ws_.counters.refreshes;
+      ws_.served = 0;
       ws_.cache = ws_.full_cache;
       ws_.posture = ws_.full_posture;
       ws_.first = ws_.full_first;
@@ -525,6 +545,35 @@ class Stepper {
     return true;
   }
 
+  // After the cache failed on the step from `from` to `to` (ContactOptions::refresh_ahead): a
+  // refresh ahead of the arm, at to + m (to - from), m = refresh_ahead times the steps the failed
+  // cache proved free (at most ahead_steps), so that the new cache is centred on the coming steps
+  // instead of starting at them: a cache proves free the postures near it, behind as well as
+  // ahead. Returns whether it refreshed (the step's test is then run again). It is a guess: when
+  // the new cache fails on the step too, the step refreshes at `to` as before, one refresh
+  // wasted, and a cache made ahead that serves fewer steps than it was made ahead by
+  // (refresh) skips the next one. Not with planes: the directional certificate keeps a gliding
+  // link certified from a cache left behind, so centring it gains little and costs a refresh
+  // where the arm closes in.
+  bool refreshAhead(const Eigen::Ref<const Eigen::VectorXd>& from,
+                    const Eigen::Ref<const Eigen::VectorXd>& to) {
+    if (ws_.planes_valid) return false;
+    const double m = minOf(std::floor(o_.refresh_ahead * ws_.served), o_.ahead_steps);
+    if (!(m >= 1.0)) return false;
+    if (!ws_.ahead_ok) {  // the last cache made ahead did not pay: not this time
+      ws_.ahead_ok = true;
+      return false;
+    }
+    detail::linkDisplacements(lever_, to, from, ws_.disp);
+    const double bmax = ws_.nl ? ws_.disp.maxCoeff() : 0.0;
+    if (!(bmax > 0.0)) return false;
+    for (int j = 0; j < ws_.n; ++j) ws_.ahead_q[j] = to[j] + m * (to[j] - from[j]);
+    ++ws_.counters.ahead_refreshes;
+    refresh(ws_.ahead_q, horizon(bmax) + m * bmax, false);
+    ws_.ahead_m = m;
+    return true;
+  }
+
   // Links closer than this get exact values at a refresh. Above twice the certificate margin,
   // so that whether a posture is free is always decided on exact values.
   double horizon(double bmax) const {
@@ -693,7 +742,13 @@ double SceneContactModel::step(ContactWorkspace& base,
   // segment (each |q_j - cache_q_j| is largest at an end, and the term grows with each). First
   // the normalised one-row form, a few multiplications per joint; if it fails, entry by entry,
   // before a refresh. This is the common case.
-  if (ws.cache_valid) {
+  // When it fails, a cache made ahead of the arm may prove the step free instead (a second pass
+  // of the same test, see Stepper::refreshAhead).
+  for (int pass = 0; pass < 2 && ws.cache_valid; ++pass) {
+    if (pass == 1) {
+      if (!st.refreshAhead(from, to)) break;
+      e_to = nullptr;  // (of the cache it replaced)
+    }
     const bool continuing = ws.have_last && same(from, ws.last_to);
     // One pass over the joints: the moves, their second-order weights
     // (detail::secondOrderWeights) and the one-row sums, each in joint order, so that the
@@ -745,6 +800,7 @@ double SceneContactModel::step(ContactWorkspace& base,
     }
     if (free) {
       ++ws.counters.certified;
+      ++ws.served;
       st.endFree(to);
       copyPosture(to, ws.last_to);
       ws.last_s = s_to;

@@ -12,8 +12,10 @@
 #include <thread>
 
 #include "imitate/collision/scene.hpp"
+#include "imitate/core/default_model.hpp"
 #include "imitate/core/error.hpp"
 #include "imitate/core/modulated_ds.hpp"
+#include "imitate/core/problem.hpp"
 #include "imitate/core/random.hpp"
 #include "support/alloc_counter.hpp"
 
@@ -483,6 +485,92 @@ TEST(SceneContactTest, PlaneCertificateChangesNoAnswer) {
             << c_without.refreshes << "\n";
 }
 
+// The refresh ahead of the arm (ContactOptions::refresh_ahead) changes no answer: the learned
+// model's rollouts from every start of the paper scene and of the Panda's, plain and noisy, are
+// the same bit for bit with it off, at the default and far ahead (and the lower the start, the
+// more of them the obstacle stops). Stepping along the rollouts again, every step that a cache
+// made ahead proved free is free on a fine grid, with its clearance a lower bound of the exact one.
+TEST(SceneContactTest, RefreshAheadChangesNoAnswer) {
+  const Scene hoap = Scene::paperDefault(), panda = Scene::builtin("panda");
+  // The HOAP-3 with and without the directional certificate; the Panda's 41 entries have none.
+  for (const auto& [scene, planes] : {std::pair{hoap, true}, {hoap, false}, {panda, true}}) {
+    const auto world = std::make_shared<const CollisionWorld>(scene);
+    const VelocityModel model = learnDefaultModel(scene.arm, scene.task);
+    ContactOptions on;
+    on.plane_certificate = planes;
+    ContactOptions off = on, far = on;
+    off.refresh_ahead = 0.0;
+    far.refresh_ahead = 1.0;
+    far.ahead_steps = 16.0;
+    const auto reference = std::make_shared<const SceneContactModel>(world, off);
+    const auto ahead = std::make_shared<const SceneContactModel>(world, on);
+    const auto further = std::make_shared<const SceneContactModel>(world, far);
+    CollisionWorkspace cw(*world);
+    Eigen::VectorXd exact(world->clearanceCount());
+    Rng rng(17);
+    long steps = 0, collided = 0, checked = 0, ahead_refreshes = 0, default_ahead = 0;
+    for (int start = 0; start < scene.task.startCount(); ++start) {
+      auto problemWith = [&](std::shared_ptr<const SceneContactModel> contact) {
+        return std::make_unique<Problem>(
+            std::make_shared<const ArmModel>(scene.arm), model, ProblemOptions::paper(),
+            scene.task.startPostures(scene.arm)[start], scene.task.goalPosture(scene.arm), contact);
+      };
+      const auto pr = problemWith(reference), pa = problemWith(ahead), pf = problemWith(further);
+      auto wr = pr->makeWorkspace(), wa = pa->makeWorkspace(), wf = pf->makeWorkspace();
+      Eigen::MatrixXd noise(pr->dim(), pr->steps());
+      for (int i = 0; i < noise.size(); ++i) noise.data()[i] = 0.05 * rng.normal();
+      for (const bool noisy : {false, true}) {
+        auto run = [&](const Problem& p, ProblemWorkspace& w) -> const Rollout& {
+          return noisy ? p.evaluate(p.initialParameters(), noise, w)
+                       : p.evaluate(p.initialParameters(), w);
+        };
+        const Rollout& r = run(*pr, *wr);
+        for (const Rollout* other : {&run(*pa, *wa), &run(*pf, *wf)}) {
+          ASSERT_TRUE(other->traj.q == r.traj.q) << scene.arm_name << " start " << start + 1;
+          ASSERT_EQ(other->collided, r.collided);
+          ASSERT_EQ(other->contact_steps, r.contact_steps);
+          ASSERT_EQ(other->reward.total, r.reward.total);
+        }
+        collided += r.collided;
+        // Along the rollout again, step by step, with the far-ahead model.
+        auto ws = further->makeWorkspace();
+        further->clearance(*ws, r.traj.q.col(0));
+        for (int k = 0; k < r.steps; ++k) {
+          const auto from = r.traj.q.col(k), to = r.traj.q.col(k + 1);
+          const ContactCounters before = SceneContactModel::counters(*ws);
+          StepContact info;
+          further->step(*ws, from, to, info);
+          const ContactCounters& now = SceneContactModel::counters(*ws);
+          ++steps;
+          if (now.ahead_refreshes == before.ahead_refreshes) continue;
+          ++ahead_refreshes;
+          // Proved free by the cache made ahead: that refresh alone, no samples.
+          if (now.refreshes != before.refreshes + 1 || now.samples != before.samples) continue;
+          ++checked;
+          for (int s = 1; s <= 8; ++s)
+            ASSERT_FALSE(world->collides(lerp(from, to, s / 8.0), cw)) << k;
+          world->linkClearances(to, cw, kInf, true, exact);
+          ASSERT_LE(info.clearance, exact.minCoeff() + 1e-6) << k;
+        }
+      }
+      default_ahead += SceneContactModel::counters(*wa->contact).ahead_refreshes;
+    }
+    EXPECT_GT(collided, 10) << scene.arm_name;
+    if (planes && scene.arm_name == "hoap3") {
+      // With the directional certificate the refresh ahead is not tried.
+      EXPECT_EQ(ahead_refreshes, 0);
+      EXPECT_EQ(default_ahead, 0);
+    } else {
+      EXPECT_GT(checked, 15) << scene.arm_name;
+      EXPECT_GT(default_ahead, 15);
+    }
+    std::cout << scene.arm_name << (planes ? "" : " (no planes)") << ": " << steps
+              << " steps stepped again, " << ahead_refreshes << " refreshes ahead, " << checked
+              << " steps they proved free checked on a grid; " << collided << " of "
+              << 2 * scene.task.startCount() << " rollouts stopped\n";
+  }
+}
+
 TEST(SceneContactTest, OptionsAndThreadsDoNotChangeRollouts) {
   const Scene scene = Scene::paperDefault();
   const auto world = std::make_shared<CollisionWorld>(scene);
@@ -503,10 +591,11 @@ TEST(SceneContactTest, OptionsAndThreadsDoNotChangeRollouts) {
   const SceneContactModel reference(world);
   std::vector<Eigen::MatrixXd> ref;
   run(reference, ref);
-  ContactOptions no_cull, fcl_only;
+  ContactOptions no_cull, fcl_only, no_ahead;
   no_cull.cull = false;
   fcl_only.closed_form = false;
-  for (const ContactOptions& o : {no_cull, fcl_only}) {
+  no_ahead.refresh_ahead = 0.0;
+  for (const ContactOptions& o : {no_cull, fcl_only, no_ahead}) {
     std::vector<Eigen::MatrixXd> other;
     run(SceneContactModel(world, o), other);
     ASSERT_EQ(other.size(), ref.size());

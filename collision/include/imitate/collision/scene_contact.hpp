@@ -79,6 +79,18 @@ struct ContactOptions {
   /// Panda's 41 entries (13 links, 28 self pairs) lose at its slowest start (23: 614k -> 677k),
   /// so the Panda does without it.
   int plane_max_entries = 8;
+  /// When a cache without the directional certificate fails on a step, refresh it first ahead
+  /// of the arm: at the step's end plus this times the steps the failed cache proved free, times
+  /// the step (at most ahead_steps steps), so that the new cache is centred on the coming steps
+  /// instead of starting at them. If the cache made ahead does not prove the step free, or later
+  /// serves fewer steps than it was made ahead by (the arm closed in on an obstacle or turned),
+  /// the step's end is refreshed as without it, and so is the next failure's. With the
+  /// directional certificate a gliding link stays certified from a cache left behind, and there
+  /// it is not tried (on the paper scene it only moved time between starts: 17-23 -2 to -5%,
+  /// 1-7 +6-10%). 0: at the step's end only. Answers do not depend on it. Measured
+  /// (BM_PandaRollout, min of 3 runs): the Panda's start 23 36.6 -> 33 us, starts 1 and 12 +6%.
+  double refresh_ahead = 0.25;
+  double ahead_steps = 8.0;  ///< the most steps ahead refresh_ahead goes
   bool isValid(std::string* error) const;
 };
 
@@ -90,6 +102,7 @@ struct ContactCounters {
   long refreshes = 0;        ///< clearance refreshes (bounds, closed forms, FCL where needed)
   long samples = 0;  ///< sub-postures checked with a collide query (sweep, probe, bisection)
   long cuts = 0;     ///< steps a block cut short
+  long ahead_refreshes = 0;  ///< of the refreshes, those ahead of the arm (refresh_ahead)
 };
 
 class SceneContactModel : public ContactModel {
