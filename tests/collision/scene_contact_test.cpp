@@ -493,7 +493,10 @@ TEST(SceneContactTest, PlaneCertificateChangesNoAnswer) {
 TEST(SceneContactTest, RefreshAheadChangesNoAnswer) {
   const Scene hoap = Scene::paperDefault(), panda = Scene::builtin("panda");
   // The HOAP-3 with and without the directional certificate; the Panda's 41 entries have none.
-  for (const auto& [scene, planes] : {std::pair{hoap, true}, {hoap, false}, {panda, true}}) {
+  for (const auto& config : {std::pair{hoap, true}, {hoap, false}, {panda, true}}) {
+    // (Not a structured binding: the lambdas below capture them, which C++17 does not allow.)
+    const Scene& scene = config.first;
+    const bool planes = config.second;
     const auto world = std::make_shared<const CollisionWorld>(scene);
     const VelocityModel model = learnDefaultModel(scene.arm, scene.task);
     ContactOptions on;
