@@ -8,11 +8,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <memory>
+#include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/random.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/slider_arm.hpp"
 
 namespace imitate {
 namespace {
@@ -524,15 +529,21 @@ TEST(CollisionWorldTest, BroadPhaseSkipsFarObstacles) {
 //   R = sum_j a_j sum_{k > j} L(i, k) a_k + sum_j L(i, j) a_j^2 / 2 + sum_j P(i, j) a_j^3 / 6
 // (a = |dq|, L = leverArms(), P = postureLevers at the posture), after any joint move dq: checked
 // against the exact (cull off, FCL) clearances of the moved arm, for the HOAP-3 among a box, a
-// plate, a sphere and a capsule, and for the Panda in its scene. For small moves the bound is
+// plate, a sphere and a capsule, for the Panda in its scene, and for the test arm with a
+// prismatic slide and rotated joint origins (test::sliderArmWorld). For small moves the bound is
 // also close to the truth (first order: the slopes are the derivatives).
 TEST(CollisionWorldTest, LinkPlanesBoundTheMovedLinks) {
   Scene hoap = Scene::paperDefault();
   hoap.obstacles.push_back(Obstacle::sphere("ball", Eigen::Vector3d(0.15, -0.2, -0.05), 0.03));
   hoap.obstacles.push_back(Obstacle::capsule("rod", Eigen::Vector3d(0.1, -0.1, 0.05), 0.015, 0.2,
                                              Eigen::Vector3d(0.3, 1.2, 0.0)));
-  for (const Scene& scene : {hoap, Scene::builtin("panda")}) {
-    const CollisionWorld w(scene);
+  const std::vector<std::pair<std::string, std::shared_ptr<const CollisionWorld>>> worlds{
+      {"hoap3", std::make_shared<const CollisionWorld>(hoap)},
+      {"panda", std::make_shared<const CollisionWorld>(Scene::builtin("panda"))},
+      {"slider", test::sliderArmWorld()}};
+  for (const auto& named : worlds) {
+    const std::string& name = named.first;
+    const CollisionWorld& w = *named.second;
     const int n = w.arm().dof(), nl = w.linkCount(), m = w.obstacleCount();
     ASSERT_LT(m, CollisionWorldOptions{}.broad_phase_min_obstacles);
     CollisionWorkspace ws(w), exact(w);
@@ -552,7 +563,7 @@ TEST(CollisionWorldTest, LinkPlanesBoundTheMovedLinks) {
         double far = 0.0;
         planes[i] = w.linkPlanes(q0, ws, i, kInf, m, off.data() + 2 * m * i,
                                  slope.data() + 2 * m * n * i, far);
-        ASSERT_EQ(planes[i], m) << scene.arm_name << " link " << i;  // all, as every one is free
+        ASSERT_EQ(planes[i], m) << name << " link " << i;  // all, as every one is free
         EXPECT_EQ(far, kInf);
       }
       for (int trial = 0; trial < 20; ++trial) {
@@ -574,7 +585,7 @@ TEST(CollisionWorldTest, LinkPlanesBoundTheMovedLinks) {
                              off[2 * m * i + r] + Eigen::Map<const Eigen::VectorXd>(g, n).dot(dq));
           }
           bound -= rem;
-          ASSERT_LE(bound, d[i] + 1e-6) << scene.arm_name << " link " << i << " scale " << scale;
+          ASSERT_LE(bound, d[i] + 1e-6) << name << " link " << i << " scale " << scale;
           ++checked;
           if (scale < 0.01) {
             ++small;
@@ -583,8 +594,8 @@ TEST(CollisionWorldTest, LinkPlanesBoundTheMovedLinks) {
         }
       }
     }
-    EXPECT_GT(checked, 1000) << scene.arm_name;
-    EXPECT_GT(close, small * 9 / 10) << scene.arm_name;
+    EXPECT_GT(checked, 1000) << name;
+    EXPECT_GT(close, small * 9 / 10) << name;
   }
 }
 

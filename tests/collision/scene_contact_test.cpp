@@ -8,8 +8,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <iostream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/default_model.hpp"
@@ -18,6 +21,7 @@
 #include "imitate/core/problem.hpp"
 #include "imitate/core/random.hpp"
 #include "support/alloc_counter.hpp"
+#include "support/slider_arm.hpp"
 
 namespace imitate {
 namespace {
@@ -88,6 +92,45 @@ TEST(SceneContactTest, DefaultOptionsAreValidAndBadOnesAreNamed) {
   o.contact_tolerance = 0.01;
   EXPECT_FALSE(o.isValid(&why));
   EXPECT_THAT(why, HasSubstr("contact_tolerance"));
+  // Every other checked field, each bad value named (NaN and infinity where a finite number is
+  // asked), and the model refuses them with the same message.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<std::pair<std::string, std::function<void(ContactOptions&)>>> bad{
+      {"exact_band", [](ContactOptions& c) { c.exact_band = -0.001; }},
+      {"exact_band", [&](ContactOptions& c) { c.exact_band = nan; }},
+      {"refresh_steps", [](ContactOptions& c) { c.refresh_steps = 0.5; }},
+      {"refresh_steps", [](ContactOptions& c) { c.refresh_steps = kInf; }},
+      {"certify_margin", [](ContactOptions& c) { c.certify_margin = -1e-6; }},
+      {"certify_margin", [](ContactOptions& c) { c.certify_margin = kInf; }},
+      {"plane_max_entries", [](ContactOptions& c) { c.plane_max_entries = -1; }},
+      {"refresh_ahead", [](ContactOptions& c) { c.refresh_ahead = -0.25; }},
+      {"refresh_ahead", [&](ContactOptions& c) { c.refresh_ahead = nan; }},
+      {"ahead_steps", [](ContactOptions& c) { c.ahead_steps = -1.0; }},
+      {"ahead_steps", [](ContactOptions& c) { c.ahead_steps = kInf; }},
+  };
+  const auto paper = std::make_shared<CollisionWorld>(Scene::paperDefault());
+  for (const auto& [field, spoil] : bad) {
+    ContactOptions c;
+    spoil(c);
+    EXPECT_FALSE(c.isValid(&why)) << field;
+    EXPECT_THAT(why, HasSubstr("ContactOptions." + field));
+    try {
+      SceneContactModel model(paper, c);
+      ADD_FAILURE() << field << " accepted by the model";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_THAT(e.what(), HasSubstr(field));
+    }
+  }
+  // The edges of the valid ranges are valid: no band, one step, no margin, no planes, no refresh
+  // ahead.
+  ContactOptions edge;
+  edge.exact_band = 0.0;
+  edge.refresh_steps = 1.0;
+  edge.certify_margin = 0.0;
+  edge.plane_max_entries = 0;
+  edge.refresh_ahead = 0.0;
+  edge.ahead_steps = 0.0;
+  EXPECT_TRUE(edge.isValid(&why)) << why;
   EXPECT_THROW(SceneContactModel(nullptr), std::invalid_argument);
   const auto world = std::make_shared<CollisionWorld>(Scene::paperDefault());
   EXPECT_TRUE(SceneContactModel(world).blocks());
@@ -483,6 +526,72 @@ TEST(SceneContactTest, PlaneCertificateChangesNoAnswer) {
   std::cout << steps << " steps, " << cuts << " cut, " << by_planes
             << " proved free by the planes; refreshes " << c_with.refreshes << " against "
             << c_without.refreshes << "\n";
+}
+
+// The directional certificate's remainder (Stepper::planeCheck) is derived for revolute joints
+// and claims a prismatic joint only adds slack; it is also meant for any joint origins. The test
+// arm with a prismatic slide and rotated origins (test::sliderArmWorld) walks at random among
+// its obstacles: with the planes and without, step for step, the same fractions and contacts,
+// and every step the planes proved free is free on a grid of 16 sub-postures with its clearance
+// a lower bound of the exact one.
+TEST(SceneContactTest, PlaneCertificateHoldsWithAPrismaticJointAndRotatedOrigins) {
+  const auto world = test::sliderArmWorld();
+  const ArmModel& arm = world->arm();
+  ASSERT_LE(world->clearanceCount(), ContactOptions{}.plane_max_entries);
+  ASSERT_LT(world->obstacleCount(), CollisionWorldOptions{}.broad_phase_min_obstacles);
+  ContactOptions off;
+  off.plane_certificate = false;
+  const SceneContactModel with(world), without(world, off);
+  auto ws_with = with.makeWorkspace(), ws_without = without.makeWorkspace();
+  CollisionWorkspace cw(*world);
+  Eigen::VectorXd exact(world->clearanceCount());
+  const JointLimits& lim = arm.limits();
+  auto uniform = [&](Rng& rng) {
+    Eigen::VectorXd q(4);
+    for (int j = 0; j < 4; ++j) q[j] = rng.uniform(lim.lower[j], lim.upper[j]);
+    return q;
+  };
+  Rng rng(23);
+  long steps = 0, cuts = 0, by_planes = 0, slid = 0;
+  for (int walk = 0; walk < 60; ++walk) {
+    Eigen::VectorXd q = uniform(rng);
+    while (world->collides(q, cw)) q = uniform(rng);
+    const Eigen::VectorXd goal = uniform(rng);
+    ASSERT_EQ(with.clearance(*ws_with, q), without.clearance(*ws_without, q));
+    for (int t = 0; t < 60; ++t) {
+      Eigen::VectorXd to = q + 0.05 * (goal - q);
+      for (int j = 0; j < 4; ++j)
+        to[j] =
+            std::clamp(to[j] + (j == 2 ? 0.004 : 0.02) * rng.normal(), lim.lower[j], lim.upper[j]);
+      const long planes_before = SceneContactModel::counters(*ws_with).plane_certified;
+      StepContact a, b;
+      const double sa = with.step(*ws_with, q, to, a);
+      const double sb = without.step(*ws_without, q, to, b);
+      ASSERT_EQ(sa, sb) << steps;
+      ASSERT_EQ(a.contact, b.contact) << steps;
+      ++steps;
+      cuts += a.contact;
+      if (SceneContactModel::counters(*ws_with).plane_certified > planes_before) {
+        ++by_planes;
+        slid += std::abs(to[2] - q[2]) > 1e-3;
+        ASSERT_EQ(sa, 1.0);
+        for (int k = 1; k <= 16; ++k)
+          ASSERT_FALSE(world->collides(lerp(q, to, k / 16.0), cw)) << steps;
+        world->linkClearances(to, cw, kInf, true, exact);
+        ASSERT_LE(a.clearance, exact.minCoeff() + 1e-9) << steps;
+      }
+      q = lerp(q, to, sa);
+    }
+  }
+  const ContactCounters& c_with = SceneContactModel::counters(*ws_with);
+  EXPECT_GT(cuts, 20);
+  EXPECT_GT(by_planes, 200);
+  EXPECT_GT(slid, 100);  // (steps that moved the slide by over 1 mm)
+  EXPECT_LT(c_with.refreshes, SceneContactModel::counters(*ws_without).refreshes);
+  std::cout << steps << " steps, " << cuts << " cut, " << by_planes
+            << " proved free by the planes (" << slid << " of them sliding); refreshes "
+            << c_with.refreshes << " against " << SceneContactModel::counters(*ws_without).refreshes
+            << "\n";
 }
 
 // The refresh ahead of the arm (ContactOptions::refresh_ahead) changes no answer: the learned

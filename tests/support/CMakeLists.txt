@@ -1,7 +1,7 @@
 # imitate_test_support: helpers shared by the tests of every layer (the default Problem built from
-# core and collision alone, a problem with a known optimum). It depends on core and collision only,
+# core and collision alone, a problem with a known optimum, an arm with a prismatic joint). It depends on core and collision only,
 # so that no test below experiments links experiments.
-add_library(imitate_test_support STATIC default_problem.cpp)
+add_library(imitate_test_support STATIC default_problem.cpp slider_arm.cpp)
 target_include_directories(imitate_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(imitate_test_support PUBLIC imitate::core imitate::collision)
 imitate_warnings(imitate_test_support)
