@@ -72,6 +72,18 @@ ArmData::ArmData(const ArmModel& model)
   jacobian.setZero();
 }
 
+namespace {
+// +-(k + 1) when `axis` is exactly +-e_k, else 0.
+int unitAxis(const Eigen::Vector3d& axis) {
+  for (int k = 0; k < 3; ++k) {
+    const double v = axis[k];
+    if ((v == 1.0 || v == -1.0) && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0)
+      return v > 0.0 ? k + 1 : -(k + 1);
+  }
+  return 0;
+}
+}  // namespace
+
 ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, Eigen::Vector3d hand_offset,
                    Eigen::Isometry3d base)
     : ArmModel(std::move(name), std::move(joints),
@@ -91,6 +103,7 @@ ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, const Eigen:
   limits_.lower.resize(n);
   limits_.upper.resize(n);
   rotated_.assign(n, 0);
+  unit_axis_.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     JointSpec& j = joints_[i];
     IMITATE_CHECK(j.axis.norm() > 1e-12, "ArmModel: joint '" + j.name + "' has a zero axis");
@@ -104,6 +117,7 @@ ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, const Eigen:
         "ArmModel: prismatic joint '" + j.name + "' needs finite limits");
     j.axis.normalize();
     rotated_[i] = j.rotation != Eigen::Matrix3d::Identity();
+    if (j.type == JointType::kRevolute) unit_axis_[i] = static_cast<signed char>(unitAxis(j.axis));
     limits_.lower[i] = j.lower;
     limits_.upper[i] = j.upper;
     if (i > 0) reach_ += j.offset.norm();
@@ -127,19 +141,14 @@ std::vector<std::string> ArmModel::jointNames() const {
 
 namespace {
 
-// k when `axis` is exactly the unit vector e_k, else -1.
-int unitAxis(const Eigen::Vector3d& axis) {
-  for (int k = 0; k < 3; ++k)
-    if (axis[k] == 1.0 && axis[(k + 1) % 3] == 0.0 && axis[(k + 2) % 3] == 0.0) return k;
-  return -1;
-}
-
-// pose.rotate(Eigen::AngleAxisd(angle, e_k)) with the same values, without the general rotation
-// matrix and product: Eigen's matrix for e_k has (+)0 off the plane of rotation and (1 - c) + c on
-// the axis, so each column of the product is Eigen's own sum of one or two products (plus exact
-// zeros). With a, b the other two axes in cyclic order: a' = a c + b s, b' = b c - a s, k' = k one.
-void rotateAboutUnitAxis(Eigen::Isometry3d& pose, int k, double angle) {
-  const double s = std::sin(angle), c = std::cos(angle);
+// pose.rotate(Eigen::AngleAxisd(angle, s e_k)) with the same values, s = +-1, without the general
+// rotation matrix and product: Eigen's matrix for +-e_k has (+-)0 off the plane of rotation, (1 -
+// c) + c on the axis and sin(angle) times the axis' sign (an exact negation) where its sines go,
+// so each column of the product is Eigen's own sum of one or two products (plus exact zeros,
+// which change no sum that is not itself 0). With a, b the other two axes in cyclic order and
+// s = sign sin(angle): a' = a c + b s, b' = b c - a s, k' = k one.
+void rotateAboutUnitAxis(Eigen::Isometry3d& pose, int k, double sign, double angle) {
+  const double s = sign * std::sin(angle), c = std::cos(angle);
   const double one = (1.0 - c) + c;
   auto m = pose.linear();
   const int a = (k + 1) % 3, b = (k + 2) % 3;
@@ -161,9 +170,9 @@ void ArmModel::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, Arm
     pose.translate(j.offset);
     if (rotated_[i]) pose.rotate(j.rotation);
     if (j.type == JointType::kRevolute) {
-      const int k = unitAxis(j.axis);
-      if (k >= 0) {
-        rotateAboutUnitAxis(pose, k, q[i]);
+      const int unit = unit_axis_[i];
+      if (unit != 0) {
+        rotateAboutUnitAxis(pose, std::abs(unit) - 1, unit > 0 ? 1.0 : -1.0, q[i]);
       } else {
         pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
       }

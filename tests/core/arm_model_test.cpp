@@ -134,6 +134,73 @@ TEST(ArmModel, JacobianMatchesCentralFiniteDifferencesSkewArm) {
   checkJacobianAgainstFiniteDifferences(skewArm(), 12);
 }
 
+// forwardKinematics turns about an axis +-e_k without Eigen's general rotation matrix and
+// product, and claims the same values. Against the plain chain of Eigen's own operations
+// (translate, rotate by the origin rotation, rotate by AngleAxisd or translate along the axis),
+// coefficient for coefficient with == (which only a zero's sign could tell apart): the HOAP-3
+// (axes -e_y, e_x, -e_z, e_y), the skew arm (no unit axis), and an arm with all six signed unit
+// axes, rotated origins and a prismatic joint; at random postures and at 0, +-pi/2 and pi on
+// every joint.
+TEST(ArmModel, ForwardKinematicsMatchesEigensOwnChainExactly) {
+  auto reference = [](const ArmModel& arm, const Eigen::VectorXd& q,
+                      std::vector<Eigen::Isometry3d>& frames) {
+    Eigen::Isometry3d pose = arm.base();
+    frames.clear();
+    for (int i = 0; i < arm.dof(); ++i) {
+      const JointSpec& j = arm.joints()[i];
+      pose.translate(j.offset);
+      if (j.rotation != Eigen::Matrix3d::Identity()) pose.rotate(j.rotation);
+      if (j.type == JointType::kRevolute) {
+        pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
+      } else {
+        pose.translate(q[i] * j.axis);
+      }
+      frames.push_back(pose);
+    }
+    return pose * arm.handOffset();
+  };
+  std::vector<JointSpec> joints(7);
+  const Eigen::Vector3d axes[7] = {-Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                   -Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitX(),
+                                   -Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(),
+                                   Eigen::Vector3d::UnitY()};
+  for (int i = 0; i < 7; ++i) {
+    joints[i].name = "u" + std::to_string(i);
+    joints[i].axis = axes[i];
+    joints[i].offset = Eigen::Vector3d(0.02 * i, 0.05, -0.03 * (i % 3));
+    if (i % 2 == 1)
+      joints[i].rotation =
+          Eigen::AngleAxisd(0.3 * i, Eigen::Vector3d(1, -2, 0.5).normalized()).toRotationMatrix();
+  }
+  joints[6].type = JointType::kPrismatic;
+  joints[6].lower = -0.1;
+  joints[6].upper = 0.2;
+  const ArmModel unit("units", joints, Eigen::Vector3d(0.1, 0, -0.05));
+  Rng rng(31);
+  long compared = 0;
+  const ArmModel hoap = ArmModel::hoap3(), skew = skewArm();
+  for (const ArmModel* arm : {&hoap, &skew, &unit}) {
+    ArmData data(*arm);
+    std::vector<Eigen::Isometry3d> frames;
+    std::vector<Eigen::VectorXd> postures;
+    for (int t = 0; t < 200; ++t) postures.push_back(randomPosture(arm->limits(), rng));
+    for (const double v : {0.0, M_PI / 2, -M_PI / 2, M_PI})
+      postures.push_back(Eigen::VectorXd::Constant(arm->dof(), v));
+    for (const Eigen::VectorXd& q : postures) {
+      const Eigen::Vector3d hand = reference(*arm, q, frames);
+      arm->forwardKinematics(q, data);
+      for (int i = 0; i < arm->dof(); ++i) {
+        ASSERT_TRUE(data.frames[i].matrix() == frames[i].matrix())
+            << arm->name() << " joint " << i << " at " << q.transpose();
+        ASSERT_TRUE(data.points.col(i) == frames[i].translation()) << arm->name();
+      }
+      ASSERT_TRUE(data.points.col(arm->dof()) == hand) << arm->name();
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 3 * 204);
+}
+
 TEST(ArmModel, AngularJacobianIsTheWorldAxisOfEachJoint) {
   // HOAP-3 at q = 0 hangs down: the axes are the documented ones, in the world frame.
   const ArmModel arm = ArmModel::hoap3();

@@ -140,6 +140,8 @@ class ArmModel {
   Eigen::Isometry3d base_;
   JointLimits limits_;
   std::vector<char> rotated_;  // joint i has a non-identity origin rotation
+  // Revolute joint i's axis is +-e_k: k + 1 with its sign (0: another axis, or prismatic).
+  std::vector<signed char> unit_axis_;
   double reach_ = 0.0;
 };
 
