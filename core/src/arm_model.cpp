@@ -103,7 +103,6 @@ ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, const Eigen:
   limits_.lower.resize(n);
   limits_.upper.resize(n);
   rotated_.assign(n, 0);
-  unit_axis_.assign(n, 0);
   for (int i = 0; i < n; ++i) {
     JointSpec& j = joints_[i];
     IMITATE_CHECK(j.axis.norm() > 1e-12, "ArmModel: joint '" + j.name + "' has a zero axis");
@@ -116,8 +115,9 @@ ArmModel::ArmModel(std::string name, std::vector<JointSpec> joints, const Eigen:
         j.type == JointType::kRevolute || (std::isfinite(j.lower) && std::isfinite(j.upper)),
         "ArmModel: prismatic joint '" + j.name + "' needs finite limits");
     j.axis.normalize();
-    rotated_[i] = j.rotation != Eigen::Matrix3d::Identity();
-    if (j.type == JointType::kRevolute) unit_axis_[i] = static_cast<signed char>(unitAxis(j.axis));
+    const int unit = j.type == JointType::kRevolute ? unitAxis(j.axis) : 0;
+    rotated_[i] = static_cast<char>((j.rotation != Eigen::Matrix3d::Identity() ? 1 : 0) |
+                                    (std::abs(unit) << 1) | (unit < 0 ? 8 : 0));
     limits_.lower[i] = j.lower;
     limits_.upper[i] = j.upper;
     if (i > 0) reach_ += j.offset.norm();
@@ -168,11 +168,12 @@ void ArmModel::forwardKinematics(const Eigen::Ref<const Eigen::VectorXd>& q, Arm
   for (int i = 0; i < dof(); ++i) {
     const JointSpec& j = joints_[i];
     pose.translate(j.offset);
-    if (rotated_[i]) pose.rotate(j.rotation);
+    const int flags = rotated_[i];
+    if (flags & 1) pose.rotate(j.rotation);
     if (j.type == JointType::kRevolute) {
-      const int unit = unit_axis_[i];
+      const int unit = (flags >> 1) & 3;
       if (unit != 0) {
-        rotateAboutUnitAxis(pose, std::abs(unit) - 1, unit > 0 ? 1.0 : -1.0, q[i]);
+        rotateAboutUnitAxis(pose, unit - 1, flags & 8 ? -1.0 : 1.0, q[i]);
       } else {
         pose.rotate(Eigen::AngleAxisd(q[i], j.axis));
       }

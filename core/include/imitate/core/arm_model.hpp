@@ -139,9 +139,9 @@ class ArmModel {
   Eigen::Isometry3d tip_ = Eigen::Isometry3d::Identity();
   Eigen::Isometry3d base_;
   JointLimits limits_;
-  std::vector<char> rotated_;  // joint i has a non-identity origin rotation
-  // Revolute joint i's axis is +-e_k: k + 1 with its sign (0: another axis, or prismatic).
-  std::vector<signed char> unit_axis_;
+  // Per joint: bit 0, a non-identity origin rotation; bits 1-2, k + 1 when the joint is revolute
+  // about +-e_k (0: another axis, or prismatic); bit 3, the axis is -e_k.
+  std::vector<char> rotated_;
   double reach_ = 0.0;
 };
 
