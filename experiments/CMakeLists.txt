@@ -55,13 +55,15 @@ configure_file(src/report/paper_reference_data.hpp.in
   ${CMAKE_CURRENT_BINARY_DIR}/generated/paper_reference_data.hpp @ONLY)
 target_include_directories(imitate_experiments PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# The git revision the records name.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  OUTPUT_VARIABLE IMITATE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT IMITATE_GIT_REVISION)
-  set(IMITATE_GIT_REVISION unknown)
-endif()
-set_source_files_properties(src/runner.cpp PROPERTIES COMPILE_DEFINITIONS IMITATE_GIT_REVISION="${IMITATE_GIT_REVISION}")
+# The git revision the records name, found at every build (cmake/git_revision.cmake): a
+# revision found at configure time went stale with every later commit built in the same tree.
+add_custom_target(imitate_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.hpp
+  VERBATIM)
+add_dependencies(imitate_experiments imitate_git_revision)
 
 # The `imitate evaluate` line parser, shared with its fuzzer (fuzz/).
 add_library(imitate_evaluate_line STATIC cli/evaluate_line.cpp)

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <thread>
 
+#include "git_revision.hpp"  // (generated at build time: IMITATE_GIT_REVISION)
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/default_model.hpp"
 #include "imitate/core/error.hpp"
@@ -30,10 +31,6 @@
 #include "imitate/experiments/solution_library.hpp"
 #include "imitate/experiments/warm_start.hpp"
 #include "runner_internal.hpp"
-
-#ifndef IMITATE_GIT_REVISION
-#define IMITATE_GIT_REVISION "unknown"
-#endif
 
 namespace imitate {
 
