@@ -69,6 +69,40 @@ Eigen::VectorXd lerp(const Eigen::VectorXd& a, const Eigen::VectorXd& b, double 
   return a + s * (b - a);
 }
 
+// What one step of a walk did with and without the directional certificate.
+struct PlaneStep {
+  double fraction = 0.0;  // where the arm ended (both models agree)
+  bool contact = false;
+  bool by_planes = false;  // the planes proved the step free
+};
+
+// One step q -> to with the directional certificate (`with`) and without it (`without`), for the
+// PlaneCertificate* tests: both give the same fraction and contact, and a step only the planes
+// proved free is free at `samples` sub-postures, its clearance at most `tolerance` above the
+// exact one. `step` labels the failures.
+void stepWithAndWithoutPlanes(const CollisionWorld& world, const SceneContactModel& with,
+                              ContactWorkspace& ws_with, const SceneContactModel& without,
+                              ContactWorkspace& ws_without, CollisionWorkspace& cw,
+                              const Eigen::VectorXd& q, const Eigen::VectorXd& to, int samples,
+                              double tolerance, long step, PlaneStep& out) {
+  const long planes_before = SceneContactModel::counters(ws_with).plane_certified;
+  StepContact a, b;
+  const double sa = with.step(ws_with, q, to, a);
+  const double sb = without.step(ws_without, q, to, b);
+  ASSERT_EQ(sa, sb) << step;
+  ASSERT_EQ(a.contact, b.contact) << step;
+  out.fraction = sa;
+  out.contact = a.contact;
+  out.by_planes = SceneContactModel::counters(ws_with).plane_certified > planes_before;
+  if (!out.by_planes) return;
+  ASSERT_EQ(sa, 1.0);
+  for (int k = 1; k <= samples; ++k)
+    ASSERT_FALSE(world.collides(lerp(q, to, static_cast<double>(k) / samples), cw)) << step;
+  Eigen::VectorXd exact(world.clearanceCount());
+  world.linkClearances(to, cw, kInf, true, exact);
+  ASSERT_LE(a.clearance, exact.minCoeff() + tolerance) << step;
+}
+
 TEST(SceneContactTest, ModeNamesRoundTrip) {
   for (ContactMode m : {ContactMode::kBlock, ContactMode::kPenalty, ContactMode::kGhost})
     EXPECT_EQ(parseContactMode(contactModeName(m)), m);
@@ -484,7 +518,6 @@ TEST(SceneContactTest, PlaneCertificateChangesNoAnswer) {
   const SceneContactModel with(world), without(world, off);
   auto ws_with = with.makeWorkspace(), ws_without = without.makeWorkspace();
   CollisionWorkspace cw(*world);
-  Eigen::VectorXd exact(world->clearanceCount());
   const JointLimits& lim = scene.arm.limits();
   const Eigen::VectorXd goal = scene.task.goalPosture(scene.arm);
   Rng rng(5);
@@ -497,23 +530,13 @@ TEST(SceneContactTest, PlaneCertificateChangesNoAnswer) {
         Eigen::VectorXd to = q + 0.04 * (goal - q);
         for (int j = 0; j < to.size(); ++j)
           to[j] = std::clamp(to[j] + 0.01 * rng.normal(), lim.lower[j], lim.upper[j]);
-        const long planes_before = SceneContactModel::counters(*ws_with).plane_certified;
-        StepContact a, b;
-        const double sa = with.step(*ws_with, q, to, a);
-        const double sb = without.step(*ws_without, q, to, b);
-        ASSERT_EQ(sa, sb) << steps;
-        ASSERT_EQ(a.contact, b.contact) << steps;
+        PlaneStep st;
+        ASSERT_NO_FATAL_FAILURE(stepWithAndWithoutPlanes(
+            *world, with, *ws_with, without, *ws_without, cw, q, to, 8, 1e-6, steps, st));
         ++steps;
-        cuts += a.contact;
-        if (SceneContactModel::counters(*ws_with).plane_certified > planes_before) {
-          ++by_planes;
-          ASSERT_EQ(sa, 1.0);
-          for (int k = 1; k <= 8; ++k)
-            ASSERT_FALSE(world->collides(lerp(q, to, k / 8.0), cw)) << steps;
-          world->linkClearances(to, cw, kInf, true, exact);
-          ASSERT_LE(a.clearance, exact.minCoeff() + 1e-6) << steps;
-        }
-        q = lerp(q, to, sa);
+        cuts += st.contact;
+        by_planes += st.by_planes;
+        q = lerp(q, to, st.fraction);
       }
     }
   }
@@ -544,7 +567,6 @@ TEST(SceneContactTest, PlaneCertificateHoldsWithAPrismaticJointAndRotatedOrigins
   const SceneContactModel with(world), without(world, off);
   auto ws_with = with.makeWorkspace(), ws_without = without.makeWorkspace();
   CollisionWorkspace cw(*world);
-  Eigen::VectorXd exact(world->clearanceCount());
   const JointLimits& lim = arm.limits();
   auto uniform = [&](Rng& rng) {
     Eigen::VectorXd q(4);
@@ -563,24 +585,14 @@ TEST(SceneContactTest, PlaneCertificateHoldsWithAPrismaticJointAndRotatedOrigins
       for (int j = 0; j < 4; ++j)
         to[j] =
             std::clamp(to[j] + (j == 2 ? 0.004 : 0.02) * rng.normal(), lim.lower[j], lim.upper[j]);
-      const long planes_before = SceneContactModel::counters(*ws_with).plane_certified;
-      StepContact a, b;
-      const double sa = with.step(*ws_with, q, to, a);
-      const double sb = without.step(*ws_without, q, to, b);
-      ASSERT_EQ(sa, sb) << steps;
-      ASSERT_EQ(a.contact, b.contact) << steps;
+      PlaneStep st;
+      ASSERT_NO_FATAL_FAILURE(stepWithAndWithoutPlanes(*world, with, *ws_with, without, *ws_without,
+                                                       cw, q, to, 16, 1e-9, steps, st));
       ++steps;
-      cuts += a.contact;
-      if (SceneContactModel::counters(*ws_with).plane_certified > planes_before) {
-        ++by_planes;
-        slid += std::abs(to[2] - q[2]) > 1e-3;
-        ASSERT_EQ(sa, 1.0);
-        for (int k = 1; k <= 16; ++k)
-          ASSERT_FALSE(world->collides(lerp(q, to, k / 16.0), cw)) << steps;
-        world->linkClearances(to, cw, kInf, true, exact);
-        ASSERT_LE(a.clearance, exact.minCoeff() + 1e-9) << steps;
-      }
-      q = lerp(q, to, sa);
+      cuts += st.contact;
+      by_planes += st.by_planes;
+      slid += st.by_planes && std::abs(to[2] - q[2]) > 1e-3;
+      q = lerp(q, to, st.fraction);
     }
   }
   const ContactCounters& c_with = SceneContactModel::counters(*ws_with);
