@@ -396,6 +396,8 @@ struct CollisionWorkspace::Impl {
     if (static_cast<int>(world->obs.size()) < world->options.broad_phase_min_obstacles) {
       nearest.assign(world->links.size() * world->obs.size(), 0.0);
       nearest_stamp.assign(nearest.size(), -1);
+      link_cheap.assign(nearest.size(), 0.0);
+      link_cheap_stamp.assign(world->links.size(), -1);
     }
     for (size_t j = 0; j < all.size(); ++j) all[j] = static_cast<int>(j);
     for (const auto& l : world->links)
@@ -780,6 +782,10 @@ struct CollisionWorkspace::Impl {
           if (!c.fresh) bounds[j] = world->cheapBound(i, j, a[i], b[i]);
           if (bounds[j] < bounds[first]) first = j;
         }
+        if (track_nearest && !broad) {  // (every obstacle's bound, for linkPlanes)
+          std::copy_n(bounds.data(), m, link_cheap.data() + static_cast<size_t>(i) * m);
+          link_cheap_stamp[i] = stamp;
+        }
         auto consider = [&](int j) {
           if (bounds[j] > best + margin) return;  // cannot beat or tie the best
           if (bounds[j] >= horizon) return take(bounds[j], j, false);  // far: the bound will do
@@ -820,6 +826,10 @@ struct CollisionWorkspace::Impl {
   bool track_nearest = false;
   std::vector<double> nearest;
   std::vector<long> nearest_stamp;
+  // Per link and obstacle, the same way: the cheap bound linkBest computed for every obstacle
+  // at the prepared posture (valid where link_cheap_stamp[link] equals stamp), for linkPlanes.
+  std::vector<double> link_cheap;
+  std::vector<long> link_cheap_stamp;
   double* nearestT(int i, int j) {
     if (!track_nearest) return nullptr;
     const size_t k = static_cast<size_t>(i) * world->obs.size() + j;
@@ -1009,6 +1019,8 @@ void CollisionWorld::postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q,
     const JointSpec& joint = impl_->arm.joints()[j];
     const Eigen::Vector3d origin = w.arm.frames[j].translation();
     const Eigen::Vector3d axis = w.arm.frames[j].linear() * joint.axis;
+    w.axis_world[j] = axis;  // (linkPlanes' prepareAxes: the same values)
+    w.origin_world[j] = origin;
     ox[j] = origin.x();
     oy[j] = origin.y();
     oz[j] = origin.z();
@@ -1017,6 +1029,7 @@ void CollisionWorld::postureLevers(const Eigen::Ref<const Eigen::VectorXd>& q,
     uz[j] = axis.z();
     prismatic[j] = joint.type == JointType::kPrismatic;
   }
+  w.axes_ready = true;
   if (n % 2) ox[n] = oy[n] = oz[n] = ux[n] = uy[n] = uz[n] = 0.0;
   out.setZero();
   double* data = out.data();
@@ -1097,8 +1110,10 @@ int CollisionWorld::linkPlanes(const Eigen::Ref<const Eigen::VectorXd>& q, Colli
   const Eigen::Vector3d& e0 = w.a[i];
   const Eigen::Vector3d& e1 = l.sphere ? w.a[i] : w.b[i];
   double* bounds = w.bounds.data();
+  const bool known_bounds = w.link_cheap_stamp[i] == w.stamp;  // (linkBest's, this posture)
   for (int j = 0; j < m; ++j) {
-    bounds[j] = impl_->cheapBound(i, j, w.a[i], w.b[i]);
+    bounds[j] = known_bounds ? w.link_cheap[static_cast<size_t>(i) * m + j]
+                             : impl_->cheapBound(i, j, w.a[i], w.b[i]);
     if (std::isnan(bounds[j])) return -1;
   }
   const int moving = std::min(l.body, n - 1) + 1;  // the joints that move the link

@@ -98,6 +98,9 @@ class SceneContactWorkspace final : public ContactWorkspace {
         plane_slope(static_cast<Eigen::Index>(links) * kPlanes * 2 * n),
         dq_from(n),
         dq_to(n),
+        rem(nl),
+        half_sq(n),
+        sixth_cube(n),
         full_plane_count(links, -1),
         full_plane_far(links),
         full_plane_off(plane_off.size()),
@@ -177,6 +180,9 @@ class SceneContactWorkspace final : public ContactWorkspace {
   std::vector<int> plane_count;
   Eigen::VectorXd plane_far, plane_off, plane_slope;
   Eigen::VectorXd dq_from, dq_to;  // signed moves from cache_q (the plane check's scratch)
+  // Per entry, with planes: the plane check's remainder less quad (see planeCheck), summed by
+  // entryCheck from half_sq = a_max^2 / 2 and sixth_cube = a_max^3 / 6 per joint.
+  Eigen::VectorXd rem, half_sq, sixth_cube;
   bool full_planes_valid = false;  // the kept full refresh's planes
   std::vector<int> full_plane_count;
   Eigen::VectorXd full_plane_far, full_plane_off, full_plane_slope;
@@ -469,7 +475,7 @@ class Stepper {
   }
 
   // The directional certificate of the step from `from` to `to`, after the per-entry check
-  // (entryCheck, whose e_from, e_to and quad it reads) failed: every entry that the lever
+  // (entryCheck, whose e_from, e_to, quad and rem it reads) failed: every entry that the lever
   // bound does not prove free must be a link with planes at cache_q, whose far obstacles the
   // lever bound proves free, and whose every plane p and core end E keeps the link off the
   // obstacle along the whole step:
@@ -497,7 +503,7 @@ class Stepper {
     const double* ef = ws_.e_from.data();
     const double* et = ws_.e_to.data();
     const double* qd = ws_.quad.data();
-    const double* a = ws_.a_max.data();
+    const double* rm = ws_.rem.data();
     double* dqf = ws_.dq_from.data();
     double* dqt = ws_.dq_to.data();
     bool moves = false;
@@ -521,13 +527,7 @@ class Stepper {
         }
         moves = true;
       }
-      double rem = qd[i];
-      const double* li = lever_.data() + i;
-      const double* pi = ws_.posture.data() + i;
-      for (int j = 0; j < n; ++j, li += nl, pi += nl) {
-        const double aj = a[j];
-        rem += li[0] * (0.5 * aj * aj) + pi[0] * (aj * aj * aj / 6.0);
-      }
+      const double rem = qd[i] + rm[i];
       const Eigen::Index base = static_cast<Eigen::Index>(i) * kPlanes * 2;
       for (int k = 0; k < 2 * ws_.plane_count[i]; ++k) {
         const double* g = ws_.plane_slope.data() + (base + k) * n;
@@ -600,6 +600,10 @@ class Stepper {
   // quad = lever weights (each sum in joint order from 0.0, as detail::leverSums), worst = min_i
   // cache_i - max(e_from_i, e_to_i) - quad_i, at_to = min_i cache_i - e_to_i - quad_i. One pass in
   // blocks of eight entries (SIMD packets); the minima are the same in any order.
+  // With kRem (planes valid), it also sums each entry's plane remainder less quad, rem =
+  // sum_j L(i, j) a_j^2 / 2 + posture(i, j) a_j^3 / 6 (see planeCheck), a = a_max, in the same
+  // pass over the lever arms.
+  template <bool kRem>
   void entryCheck(double& worst, double& at_to) const {
     constexpr int kBlock = 8;
     using Block = Eigen::Array<double, kBlock, 1>;
@@ -615,19 +619,32 @@ class Stepper {
     double* ef = ws_.e_from.data();
     double* et = ws_.e_to.data();
     double* qd = ws_.quad.data();
+    double* rm = ws_.rem.data();
+    double* hs = ws_.half_sq.data();
+    double* sc = ws_.sixth_cube.data();
+    if (kRem) {
+      const double* am = ws_.a_max.data();
+      for (int j = 0; j < n; ++j) {
+        hs[j] = 0.5 * am[j] * am[j];
+        sc[j] = am[j] * am[j] * am[j] * (1.0 / 6.0);
+      }
+    }
     Block worst_b = Block::Constant(kInf), at_b = Block::Constant(kInf);
     int i = 0;
     for (; i + kBlock <= nl; i += kBlock) {
-      Block f = Block::Zero(), t = Block::Zero(), q = Block::Zero();
+      Block f = Block::Zero(), t = Block::Zero(), q = Block::Zero(), r = Block::Zero();
       for (int j = 0; j < n; ++j) {
         const In pj(p + static_cast<Eigen::Index>(j) * nl + i);
+        const In lj(l + static_cast<Eigen::Index>(j) * nl + i);
         f += pj * af[j];
         t += pj * at[j];
-        q += In(l + static_cast<Eigen::Index>(j) * nl + i) * w[j];
+        q += lj * w[j];
+        if (kRem) r += lj * hs[j] + pj * sc[j];
       }
       Out(ef + i) = f;
       Out(et + i) = t;
       Out(qd + i) = q;
+      if (kRem) Out(rm + i) = r;
       const Block ci = In(c + i);
       worst_b = worst_b.min(ci - f.max(t) - q);
       at_b = at_b.min(ci - t - q);
@@ -635,16 +652,19 @@ class Stepper {
     worst = i > 0 ? worst_b.minCoeff() : kInf;
     at_to = i > 0 ? at_b.minCoeff() : kInf;
     for (; i < nl; ++i) {
-      double f = 0.0, t = 0.0, q = 0.0;
+      double f = 0.0, t = 0.0, q = 0.0, r = 0.0;
       for (int j = 0; j < n; ++j) {
         const double pj = p[static_cast<Eigen::Index>(j) * nl + i];
+        const double lj = l[static_cast<Eigen::Index>(j) * nl + i];
         f += pj * af[j];
         t += pj * at[j];
-        q += l[static_cast<Eigen::Index>(j) * nl + i] * w[j];
+        q += lj * w[j];
+        if (kRem) r += lj * hs[j] + pj * sc[j];
       }
       ef[i] = f;
       et[i] = t;
       qd[i] = q;
+      if (kRem) rm[i] = r;
       worst = std::min(worst, c[i] - std::max(f, t) - q);
       at_to = std::min(at_to, c[i] - t - q);
     }
@@ -788,7 +808,11 @@ double SceneContactModel::step(ContactWorkspace& base,
       double worst = kInf;
       // (With planes, the per-entry sums are needed either way: no probe first.)
       if (ws.planes_valid || !st.probeFails()) {
-        st.entryCheck(worst, at_to);
+        if (ws.planes_valid) {
+          st.entryCheck<true>(worst, at_to);
+        } else {
+          st.entryCheck<false>(worst, at_to);
+        }
         e_to = &ws.e_to;
         free = worst > margin;
       }

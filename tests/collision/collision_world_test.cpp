@@ -524,6 +524,65 @@ TEST(CollisionWorldTest, BroadPhaseSkipsFarObstacles) {
             static_cast<long>(w.linkCount()) * w.obstacleCount() + w.selfPairCount());
 }
 
+// linkPlanes reuses, at the posture it is asked for, the cheap bounds a clearance query
+// (refineClearances) found there and the joint axes postureLevers found there: its planes must
+// be the same, bit for bit, whatever the workspace was asked before (here: a refresh-like
+// sequence at the same posture, queries at another posture first, and no query at all).
+TEST(CollisionWorldTest, LinkPlanesDoNotDependOnTheWorkspacesPastQueries) {
+  Scene scene = Scene::paperDefault();
+  scene.obstacles.push_back(Obstacle::sphere("ball", Eigen::Vector3d(0.15, -0.2, -0.05), 0.03));
+  scene.obstacles.push_back(Obstacle::capsule("rod", Eigen::Vector3d(0.1, -0.1, 0.05), 0.015, 0.2,
+                                              Eigen::Vector3d(0.3, 1.2, 0.0)));
+  const CollisionWorld w(scene);
+  const int n = w.arm().dof(), nl = w.linkCount();
+  ASSERT_GT(w.obstacleCount(), 2);
+  const int max_planes = 2;  // (fewer than the obstacles: which ones depends on the bounds)
+  struct Planes {
+    std::vector<int> count;
+    std::vector<double> off, slope, far;
+    bool operator==(const Planes& o) const {
+      return count == o.count && off == o.off && slope == o.slope && far == o.far;
+    }
+  };
+  auto planesAt = [&](const Eigen::VectorXd& q, CollisionWorkspace& ws, double horizon) {
+    Planes p{std::vector<int>(nl), std::vector<double>(2 * max_planes * nl, 0.0),
+             std::vector<double>(2 * max_planes * n * nl, 0.0), std::vector<double>(nl)};
+    for (int i = 0; i < nl; ++i)
+      p.count[i] = w.linkPlanes(q, ws, i, horizon, max_planes, p.off.data() + 2 * max_planes * i,
+                                p.slope.data() + 2 * max_planes * n * i, p.far[i]);
+    return p;
+  };
+  CollisionWorkspace used(w), probe(w);
+  Eigen::VectorXd bounds(w.clearanceCount());
+  Eigen::MatrixXd levers(w.clearanceCount(), n);
+  Rng rng(12);
+  long compared = 0, with_planes = 0;
+  Eigen::VectorXd before = randomPosture(w.arm(), rng);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd q = randomPosture(w.arm(), rng);
+    if (w.collides(q, probe, {false, false})) continue;
+    for (const double horizon : {0.05, 0.2, kInf}) {
+      CollisionWorkspace fresh(w);
+      const Planes truth = planesAt(q, fresh, horizon);
+      // As a refresh does it: clearances, then lever arms, then planes, all at q.
+      bounds.setConstant(-kInf);
+      w.refineClearances(q, used, horizon, false, bounds);
+      w.postureLevers(q, used, levers);
+      ASSERT_TRUE(planesAt(q, used, horizon) == truth) << k << " " << horizon;
+      // Clearances and lever arms at another posture, then planes at q.
+      bounds.setConstant(-kInf);
+      w.refineClearances(before, used, horizon, false, bounds);
+      w.postureLevers(before, used, levers);
+      ASSERT_TRUE(planesAt(q, used, horizon) == truth) << k << " " << horizon;
+      ++compared;
+      for (int c : truth.count) with_planes += c > 0;
+    }
+    before = q;
+  }
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(with_planes, 300);
+}
+
 // CollisionWorld::linkPlanes: every plane bounds its link's signed distance to its obstacle
 // from below, at the posture and, less the contact model's remainder
 //   R = sum_j a_j sum_{k > j} L(i, k) a_k + sum_j L(i, j) a_j^2 / 2 + sum_j P(i, j) a_j^3 / 6

@@ -606,6 +606,59 @@ TEST(SceneContactTest, PlaneCertificateHoldsWithAPrismaticJointAndRotatedOrigins
             << "\n";
 }
 
+// The directional certificate's remainder past first order: with one joint moving, the lever
+// bound's cross term (quad) is zero, and only sum_j L(i, j) a_j^2 / 2 + posture(i, j) a_j^3 / 6
+// covers the link's turn away from its first-order path (the end moves on a circle, not on its
+// tangent). From planes made at q0 (a full refresh there), single-joint steps of 0.1-0.4 rad
+// that only the planes prove free must be free on a fine grid and report a clearance at most
+// the exact one at their end.
+TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
+  for (const bool slider : {false, true}) {
+    const auto world = slider ? test::sliderArmWorld()
+                              : std::make_shared<const CollisionWorld>(Scene::paperDefault());
+    const ArmModel& arm = world->arm();
+    const SceneContactModel model(world);
+    auto ws = model.makeWorkspace();
+    CollisionWorkspace cw(*world);
+    const JointLimits& lim = arm.limits();
+    const int n = arm.dof();
+    Eigen::VectorXd exact(world->clearanceCount());
+    Rng rng(31);
+    long tried = 0, by_planes = 0;
+    double tightest = kInf;  // the smallest exact clearance less the reported one
+    for (int trial = 0; trial < 3000; ++trial) {
+      Eigen::VectorXd q0(n);
+      for (int j = 0; j < n; ++j) q0[j] = rng.uniform(lim.lower[j], lim.upper[j]);
+      world->linkClearances(q0, cw, kInf, true, exact);
+      if (!(exact.minCoeff() > 0.003 && exact.minCoeff() < 0.06)) continue;
+      for (int j = 0; j < n; ++j) {
+        for (const double theta : {-0.4, -0.2, -0.1, 0.1, 0.2, 0.4}) {
+          Eigen::VectorXd to = q0;
+          to[j] = std::clamp(q0[j] + theta, lim.lower[j], lim.upper[j]);
+          model.clearance(*ws, q0);
+          const long before = SceneContactModel::counters(*ws).plane_certified;
+          StepContact info;
+          const double s = model.step(*ws, q0, to, info);
+          ++tried;
+          if (SceneContactModel::counters(*ws).plane_certified == before) continue;
+          ++by_planes;
+          ASSERT_EQ(s, 1.0);
+          for (int k = 1; k <= 32; ++k)
+            ASSERT_FALSE(world->collides(lerp(q0, to, k / 32.0), cw)) << trial << " " << j;
+          world->linkClearances(to, cw, kInf, true, exact);
+          ASSERT_LE(info.clearance, exact.minCoeff() + 1e-9)
+              << (slider ? "slider" : "hoap3") << " trial " << trial << " joint " << j << " theta "
+              << theta;
+          tightest = std::min(tightest, exact.minCoeff() - info.clearance);
+        }
+      }
+    }
+    EXPECT_GT(by_planes, 100) << slider;
+    std::cout << (slider ? "slider arm" : "HOAP-3") << ": " << tried << " single-joint steps, "
+              << by_planes << " proved free by the planes; least slack " << tightest << " m\n";
+  }
+}
+
 // The refresh ahead of the arm (ContactOptions::refresh_ahead) changes no answer: the learned
 // model's rollouts from every start of the paper scene and of the Panda's, plain and noisy, are
 // the same bit for bit with it off, at the default and far ahead (and the lower the start, the
