@@ -198,12 +198,16 @@ class SceneContactWorkspace final : public ContactWorkspace {
 
 // dst = q for a posture of the workspace's size (checked by the step): a plain copy, without
 // Eigen's resize check and dispatch, on the certified step's path.
+// N > 0: the size, known at compile time (see stepWith).
+template <int N = 0>
 inline void copyPosture(const Eigen::Ref<const Eigen::VectorXd>& q, Eigen::VectorXd& dst) {
-  std::copy_n(q.data(), dst.size(), dst.data());
+  std::copy_n(q.data(), N > 0 ? N : dst.size(), dst.data());
 }
 
+template <int N = 0>
 bool same(const Eigen::Ref<const Eigen::VectorXd>& a, const Eigen::VectorXd& b) {
-  for (int j = 0; j < a.size(); ++j)
+  const Eigen::Index n = N > 0 ? N : a.size();
+  for (Eigen::Index j = 0; j < n; ++j)
     if (a[j] != b[j]) return false;
   return true;
 }
@@ -276,9 +280,14 @@ SceneContactWorkspace& cast(ContactWorkspace& base, const CollisionWorld* world)
   return static_cast<SceneContactWorkspace&>(base);
 }
 
-// The step logic, with the model's world and options at hand.
+// The step logic, with the model's world and options at hand. N > 0: the arm's joints, known at
+// compile time, so that the loops over them are unrolled (0: any, read from the workspace).
+template <int N>
 class Stepper {
  public:
+  // The joints.
+  int dof() const { return N > 0 ? N : ws_.n; }
+
   Stepper(const CollisionWorld& world, const ContactOptions& o, SceneContactWorkspace& ws)
       : world_(world), o_(o), ws_(ws), lever_(world.leverArms()), query_{o.cull, o.closed_form} {}
 
@@ -297,8 +306,8 @@ class Stepper {
     ws_.served = 0;
     if (ws_.cache_valid) {
       // The old cache moved to q by the posture bound at the old cache posture.
-      for (int j = 0; j < ws_.n; ++j) ws_.a_from[j] = std::abs(q[j] - ws_.cache_q[j]);
-      detail::secondOrderWeights(ws_.a_from.data(), ws_.n, ws_.weights.data());
+      for (int j = 0; j < dof(); ++j) ws_.a_from[j] = std::abs(q[j] - ws_.cache_q[j]);
+      detail::secondOrderWeights(ws_.a_from.data(), dof(), ws_.weights.data());
       if (!first_order) {
         detail::leverSums(ws_.posture, ws_.a_from.data(), ws_.e_from);
         first_order = &ws_.e_from;
@@ -429,7 +438,7 @@ class Stepper {
     using In = Eigen::Map<const Block, Eigen::Unaligned>;
     const int nl = ws_.nl;
     const double* inv = ws_.inv.data();
-    for (int j = 0; j < ws_.n; ++j) {
+    for (int j = 0; j < dof(); ++j) {
       const double* p = ws_.posture.data() + static_cast<Eigen::Index>(j) * nl;
       const double* l = lever_.data() + static_cast<Eigen::Index>(j) * nl;
       double fj = 0.0, sj = 0.0;
@@ -461,7 +470,7 @@ class Stepper {
                        world_.obstacleCount() < world_.options().broad_phase_min_obstacles;
     if (!ws_.planes_valid) return;
     constexpr int kPlanes = SceneContactWorkspace::kPlanes;
-    const Eigen::Index n = ws_.n;
+    const Eigen::Index n = dof();
     for (int i = 0; i < ws_.links; ++i) {
       ws_.plane_count[i] =
           ws_.cache[i] < horizon
@@ -497,7 +506,7 @@ class Stepper {
   bool planeCheck(const Eigen::Ref<const Eigen::VectorXd>& from,
                   const Eigen::Ref<const Eigen::VectorXd>& to, double& at_to) {
     constexpr int kPlanes = SceneContactWorkspace::kPlanes;
-    const int nl = ws_.nl, n = ws_.n;
+    const int nl = ws_.nl, n = dof();
     const double margin = o_.certify_margin;
     const double* c = ws_.cache.data();
     const double* ef = ws_.e_from.data();
@@ -567,7 +576,7 @@ class Stepper {
     detail::linkDisplacements(lever_, to, from, ws_.disp);
     const double bmax = ws_.nl ? ws_.disp.maxCoeff() : 0.0;
     if (!(bmax > 0.0)) return false;
-    for (int j = 0; j < ws_.n; ++j) ws_.ahead_q[j] = to[j] + m * (to[j] - from[j]);
+    for (int j = 0; j < dof(); ++j) ws_.ahead_q[j] = to[j] + m * (to[j] - from[j]);
     ++ws_.counters.ahead_refreshes;
     refresh(ws_.ahead_q, horizon(bmax) + m * bmax, false);
     ws_.ahead_m = m;
@@ -584,14 +593,14 @@ class Stepper {
   bool collidesAt(const Eigen::Ref<const Eigen::VectorXd>& from,
                   const Eigen::Ref<const Eigen::VectorXd>& to, double s) {
     ++ws_.counters.samples;
-    for (int j = 0; j < ws_.n; ++j) ws_.q[j] = from[j] + s * (to[j] - from[j]);
+    for (int j = 0; j < dof(); ++j) ws_.q[j] = from[j] + s * (to[j] - from[j]);
     return world_.collides(ws_.q, ws_.cw, query_);
   }
 
   // Exact signed clearance of the sub-posture from + s (to - from), leaving the cache alone.
   double clearanceAt(const Eigen::Ref<const Eigen::VectorXd>& from,
                      const Eigen::Ref<const Eigen::VectorXd>& to, double s) {
-    for (int j = 0; j < ws_.n; ++j) ws_.q[j] = from[j] + s * (to[j] - from[j]);
+    for (int j = 0; j < dof(); ++j) ws_.q[j] = from[j] + s * (to[j] - from[j]);
     world_.linkClearances(ws_.q, ws_.cw, 0.0, true, ws_.scratch, query_);
     return ws_.scratch.size() ? ws_.scratch.minCoeff() : kInf;
   }
@@ -609,7 +618,7 @@ class Stepper {
     using Block = Eigen::Array<double, kBlock, 1>;
     using In = Eigen::Map<const Block, Eigen::Unaligned>;
     using Out = Eigen::Map<Block, Eigen::Unaligned>;
-    const int nl = ws_.nl, n = ws_.n;
+    const int nl = ws_.nl, n = dof();
     const double* p = ws_.posture.data();
     const double* l = lever_.data();
     const double* af = ws_.a_from.data();
@@ -673,7 +682,7 @@ class Stepper {
   // Whether a probe entry (see the workspace) fails the per-entry check, which then fails too:
   // its value, the same sums as entryCheck's, is at most the margin.
   bool probeFails() const {
-    const int nl = ws_.nl, n = ws_.n;
+    const int nl = ws_.nl, n = dof();
     const double* p = ws_.posture.data();
     const double* l = lever_.data();
     for (int k = 0; k < ws_.probes; ++k) {
@@ -727,7 +736,7 @@ class Stepper {
 
   void endFree(const Eigen::Ref<const Eigen::VectorXd>& q) {
     ws_.end_free = true;
-    copyPosture(q, ws_.end_q);
+    copyPosture<N>(q, ws_.end_q);
     ws_.resting = false;
   }
 
@@ -740,16 +749,17 @@ class Stepper {
 
 }  // namespace
 
-double SceneContactModel::step(ContactWorkspace& base,
-                               const Eigen::Ref<const Eigen::VectorXd>& from,
-                               const Eigen::Ref<const Eigen::VectorXd>& to,
-                               StepContact& info) const {
-  SceneContactWorkspace& ws = cast(base, world_.get());
-  checkSize("SceneContactModel::step from", ws.n, from.size());
-  checkSize("SceneContactModel::step to", ws.n, to.size());
-  Stepper st(*world_, options_, ws);
-  const Eigen::MatrixXd& lever = world_->leverArms();
-  const double margin = options_.certify_margin;
+namespace {
+
+// SceneContactModel::step for an arm of N joints (0: any; see Stepper).
+template <int N>
+double stepWith(const CollisionWorld& world, const ContactOptions& options,
+                SceneContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& from,
+                const Eigen::Ref<const Eigen::VectorXd>& to, StepContact& info) {
+  Stepper<N> st(world, options, ws);
+  const int dofs = N > 0 ? N : ws.n;
+  const Eigen::MatrixXd& lever = world.leverArms();
+  const double margin = options.certify_margin;
   ++ws.counters.steps;
   info = StepContact{};
   // Set when the per-entry check below ran: e_to then holds posture * |to - cache_q|, which a
@@ -769,7 +779,7 @@ double SceneContactModel::step(ContactWorkspace& base,
       if (!st.refreshAhead(from, to)) break;
       e_to = nullptr;  // (of the cache it replaced)
     }
-    const bool continuing = ws.have_last && same(from, ws.last_to);
+    const bool continuing = ws.have_last && same<N>(from, ws.last_to);
     // One pass over the joints: the moves, their second-order weights
     // (detail::secondOrderWeights) and the one-row sums, each in joint order, so that the
     // three sums' dependency chains run side by side.
@@ -781,7 +791,7 @@ double SceneContactModel::step(ContactWorkspace& base,
     double* a_max = ws.a_max.data();
     double* weights = ws.weights.data();
     double prefix = 0.0, sum_to = 0.0, sum_from = 0.0, quad = 0.0;
-    for (int j = 0; j < ws.n; ++j) {
+    for (int j = 0; j < dofs; ++j) {
       const double t = std::abs(to[j] - cache_q[j]), f = std::abs(from[j] - cache_q[j]);
       const double m = maxOf(t, f);
       const double w = m * prefix;
@@ -809,9 +819,9 @@ double SceneContactModel::step(ContactWorkspace& base,
       // (With planes, the per-entry sums are needed either way: no probe first.)
       if (ws.planes_valid || !st.probeFails()) {
         if (ws.planes_valid) {
-          st.entryCheck<true>(worst, at_to);
+          st.template entryCheck<true>(worst, at_to);
         } else {
-          st.entryCheck<false>(worst, at_to);
+          st.template entryCheck<false>(worst, at_to);
         }
         e_to = &ws.e_to;
         free = worst > margin;
@@ -826,10 +836,10 @@ double SceneContactModel::step(ContactWorkspace& base,
       ++ws.counters.certified;
       ++ws.served;
       st.endFree(to);
-      copyPosture(to, ws.last_to);
+      copyPosture<N>(to, ws.last_to);
       ws.last_s = s_to;
       ws.have_last = ws.normalised;
-      if (at_to >= options_.exact_band) {
+      if (at_to >= options.exact_band) {
         info.clearance = at_to;
       } else {
         detail::linkDisplacements(lever, to, from, ws.disp);
@@ -844,13 +854,13 @@ double SceneContactModel::step(ContactWorkspace& base,
   double bmax = 0.0;
   if (ws.nl) bmax = maxOf(bmax, ws.disp.maxCoeff());
 
-  if (options_.mode != ContactMode::kBlock) {
+  if (options.mode != ContactMode::kBlock) {
     // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an
     // obstacle shows, as contact (penalty) and as the deepest sample's clearance (both).
     double lo = st.certifiedHead(from);
     info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
     ws.end_free = false;
-    const bool penalty = options_.mode == ContactMode::kPenalty;
+    const bool penalty = options.mode == ContactMode::kPenalty;
     if (info.clearance < 0.0) {
       info.contact = penalty;
       info.penetration = penalty ? -info.clearance : 0.0;
@@ -867,7 +877,7 @@ double SceneContactModel::step(ContactWorkspace& base,
   }
 
   // Block.
-  const bool at_rest = ws.resting && same(from, ws.rest_q);
+  const bool at_rest = ws.resting && same<N>(from, ws.rest_q);
   if (bmax <= 0.0) {  // no motion
     info.clearance = at_rest ? ws.rest_c : st.refresh(to, st.horizon(bmax), true, e_to);
     info.contact = info.clearance < 0.0;
@@ -876,7 +886,7 @@ double SceneContactModel::step(ContactWorkspace& base,
   double lo = 0.0;
   if (at_rest) {
     // Pushing on against the obstacle is the common case: one probe settles it.
-    const double probe = std::min(1.0, options_.contact_tolerance / bmax);
+    const double probe = std::min(1.0, options.contact_tolerance / bmax);
     if (st.collidesAt(from, to, probe)) {
       ++ws.counters.cuts;
       info.contact = true;
@@ -884,7 +894,7 @@ double SceneContactModel::step(ContactWorkspace& base,
       return 0.0;
     }
     lo = probe;
-  } else if (!(ws.end_free && same(from, ws.end_q)) && st.collidesAt(from, to, 0.0)) {
+  } else if (!(ws.end_free && same<N>(from, ws.end_q)) && st.collidesAt(from, to, 0.0)) {
     // Already inside (a start in collision): let the arm move, it can only get out.
     info.contact = true;
     info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
@@ -903,7 +913,7 @@ double SceneContactModel::step(ContactWorkspace& base,
   const bool to_free = c_to > margin;
   const double tail = to_free ? st.certifiedTail() : 1.0;
   double hi = -1.0;
-  if (!to_free || tail > options_.sweep_resolution / bmax) {
+  if (!to_free || tail > options.sweep_resolution / bmax) {
     if (head_cache) lo = std::max(lo, st.certifiedHead(from, ws.head_cache, ws.head_cache_q));
     if (!to_free || tail > lo) {
       hi = st.sweep(from, to, bmax, tail, lo);
@@ -915,7 +925,7 @@ double SceneContactModel::step(ContactWorkspace& base,
     st.endFree(to);
     return 1.0;
   }
-  while ((hi - lo) * bmax > options_.contact_tolerance) {
+  while ((hi - lo) * bmax > options.contact_tolerance) {
     const double mid = 0.5 * (lo + hi);
     if (st.collidesAt(from, to, mid)) {
       hi = mid;
@@ -925,7 +935,7 @@ double SceneContactModel::step(ContactWorkspace& base,
   }
   ++ws.counters.cuts;
   info.contact = true;
-  for (int j = 0; j < ws.n; ++j) ws.rest_q[j] = from[j] + lo * (to[j] - from[j]);
+  for (int j = 0; j < dofs; ++j) ws.rest_q[j] = from[j] + lo * (to[j] - from[j]);
   info.clearance = st.refresh(ws.rest_q, st.horizon(bmax), true);
   ws.rest_c = info.clearance;
   st.endFree(ws.rest_q);
@@ -933,11 +943,31 @@ double SceneContactModel::step(ContactWorkspace& base,
   return lo;
 }
 
+}  // namespace
+
+double SceneContactModel::step(ContactWorkspace& base,
+                               const Eigen::Ref<const Eigen::VectorXd>& from,
+                               const Eigen::Ref<const Eigen::VectorXd>& to,
+                               StepContact& info) const {
+  SceneContactWorkspace& ws = cast(base, world_.get());
+  checkSize("SceneContactModel::step from", ws.n, from.size());
+  checkSize("SceneContactModel::step to", ws.n, to.size());
+  // The built-in arms' joint counts, unrolled: the HOAP-3 (4) and the Panda (7).
+  switch (ws.n) {
+    case 4:
+      return stepWith<4>(*world_, options_, ws, from, to, info);
+    case 7:
+      return stepWith<7>(*world_, options_, ws, from, to, info);
+    default:
+      return stepWith<0>(*world_, options_, ws, from, to, info);
+  }
+}
+
 double SceneContactModel::clearance(ContactWorkspace& base,
                                     const Eigen::Ref<const Eigen::VectorXd>& q) const {
   SceneContactWorkspace& ws = cast(base, world_.get());
   checkSize("SceneContactModel::clearance q", ws.n, q.size());
-  Stepper st(*world_, options_, ws);
+  Stepper<0> st(*world_, options_, ws);
   const double c = st.fullRefresh(q);
   ws.resting = false;
   ws.end_free = c > 0.0;
