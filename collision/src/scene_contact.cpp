@@ -282,11 +282,13 @@ SceneContactWorkspace& cast(ContactWorkspace& base, const CollisionWorld* world)
 
 // The step logic, with the model's world and options at hand. N > 0: the arm's joints, known at
 // compile time, so that the loops over them are unrolled (0: any, read from the workspace).
-template <int N>
+template <int N, int NL = 0>
 class Stepper {
  public:
   // The joints.
   int dof() const { return N > 0 ? N : ws_.n; }
+  // The clearance entries (NL > 0: known at compile time).
+  int entries() const { return NL > 0 ? NL : ws_.nl; }
 
   Stepper(const CollisionWorld& world, const ContactOptions& o, SceneContactWorkspace& ws)
       : world_(world), o_(o), ws_(ws), lever_(world.leverArms()), query_{o.cull, o.closed_form} {}
@@ -402,7 +404,7 @@ class Stepper {
     int probe[kProbes];
     int probes = 0;
     int used = 0;
-    for (; used < ws_.nl; ++used) {
+    for (; used < entries(); ++used) {
       const double room = cache[used] - margin;
       room_min = minOf(room_min, room);
       if (!(room > 0.0)) {
@@ -427,7 +429,7 @@ class Stepper {
     ws_.room_min = room_min;
     ws_.probes = probes;
     std::copy(probe, probe + probes, ws_.probe);
-    ws_.normalised = ws_.nl > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
+    ws_.normalised = entries() > 0 && ws_.room_min > 0.0 && ws_.room_min < kInf;
     if (used == 0) {
       ws_.first.setZero();
       ws_.second.setZero();
@@ -436,7 +438,7 @@ class Stepper {
     constexpr int kBlock = 8;
     using Block = Eigen::Array<double, kBlock, 1>;
     using In = Eigen::Map<const Block, Eigen::Unaligned>;
-    const int nl = ws_.nl;
+    const int nl = entries();
     const double* inv = ws_.inv.data();
     for (int j = 0; j < dof(); ++j) {
       const double* p = ws_.posture.data() + static_cast<Eigen::Index>(j) * nl;
@@ -466,7 +468,7 @@ class Stepper {
   // entry below the horizon (the others are left to the lever bounds).
   void makePlanes(const Eigen::Ref<const Eigen::VectorXd>& q, double horizon) {
     // (linkPlanes makes none in a world that uses the broad phase.)
-    ws_.planes_valid = o_.plane_certificate && ws_.nl <= o_.plane_max_entries &&
+    ws_.planes_valid = o_.plane_certificate && entries() <= o_.plane_max_entries &&
                        world_.obstacleCount() < world_.options().broad_phase_min_obstacles;
     if (!ws_.planes_valid) return;
     constexpr int kPlanes = SceneContactWorkspace::kPlanes;
@@ -506,7 +508,7 @@ class Stepper {
   bool planeCheck(const Eigen::Ref<const Eigen::VectorXd>& from,
                   const Eigen::Ref<const Eigen::VectorXd>& to, double& at_to) {
     constexpr int kPlanes = SceneContactWorkspace::kPlanes;
-    const int nl = ws_.nl, n = dof();
+    const int nl = entries(), n = dof();
     const double margin = o_.certify_margin;
     const double* c = ws_.cache.data();
     const double* ef = ws_.e_from.data();
@@ -574,7 +576,7 @@ class Stepper {
       return false;
     }
     detail::linkDisplacements(lever_, to, from, ws_.disp);
-    const double bmax = ws_.nl ? ws_.disp.maxCoeff() : 0.0;
+    const double bmax = entries() ? ws_.disp.maxCoeff() : 0.0;
     if (!(bmax > 0.0)) return false;
     for (int j = 0; j < dof(); ++j) ws_.ahead_q[j] = to[j] + m * (to[j] - from[j]);
     ++ws_.counters.ahead_refreshes;
@@ -618,7 +620,7 @@ class Stepper {
     using Block = Eigen::Array<double, kBlock, 1>;
     using In = Eigen::Map<const Block, Eigen::Unaligned>;
     using Out = Eigen::Map<Block, Eigen::Unaligned>;
-    const int nl = ws_.nl, n = dof();
+    const int nl = entries(), n = dof();
     const double* p = ws_.posture.data();
     const double* l = lever_.data();
     const double* af = ws_.a_from.data();
@@ -682,7 +684,7 @@ class Stepper {
   // Whether a probe entry (see the workspace) fails the per-entry check, which then fails too:
   // its value, the same sums as entryCheck's, is at most the margin.
   bool probeFails() const {
-    const int nl = ws_.nl, n = dof();
+    const int nl = entries(), n = dof();
     const double* p = ws_.posture.data();
     const double* l = lever_.data();
     for (int k = 0; k < ws_.probes; ++k) {
@@ -707,12 +709,12 @@ class Stepper {
   double certifiedHead(const Eigen::Ref<const Eigen::VectorXd>& from, const Eigen::VectorXd& cache,
                        const Eigen::VectorXd& cache_q) const {
     detail::linkDisplacements(lever_, from, cache_q, ws_.e_from);
-    return headFraction(cache.data(), ws_.e_from.data(), ws_.disp.data(), ws_.nl,
+    return headFraction(cache.data(), ws_.e_from.data(), ws_.disp.data(), entries(),
                         o_.certify_margin);
   }
   // The part [s, 1] of the step that the cache, just refreshed at `to`, proves free.
   double certifiedTail() const {
-    return tailFraction(ws_.cache.data(), ws_.disp.data(), ws_.nl, o_.certify_margin);
+    return tailFraction(ws_.cache.data(), ws_.disp.data(), entries(), o_.certify_margin);
   }
 
   // First colliding sample after `lo` (up to which the step is known free) and before `tail`
@@ -751,12 +753,13 @@ class Stepper {
 
 namespace {
 
-// SceneContactModel::step for an arm of N joints (0: any; see Stepper).
-template <int N>
+// SceneContactModel::step for an arm of N joints and NL clearance entries (0: any; see
+// Stepper).
+template <int N, int NL = 0>
 double stepWith(const CollisionWorld& world, const ContactOptions& options,
                 SceneContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& from,
                 const Eigen::Ref<const Eigen::VectorXd>& to, StepContact& info) {
-  Stepper<N> st(world, options, ws);
+  Stepper<N, NL> st(world, options, ws);
   const int dofs = N > 0 ? N : ws.n;
   const Eigen::MatrixXd& lever = world.leverArms();
   const double margin = options.certify_margin;
@@ -952,9 +955,11 @@ double SceneContactModel::step(ContactWorkspace& base,
   SceneContactWorkspace& ws = cast(base, world_.get());
   checkSize("SceneContactModel::step from", ws.n, from.size());
   checkSize("SceneContactModel::step to", ws.n, to.size());
-  // The built-in arms' joint counts, unrolled: the HOAP-3 (4) and the Panda (7).
+  // The built-in arms' joint counts, unrolled: the HOAP-3 (4, with 3 links and no self pairs)
+  // and the Panda (7).
   switch (ws.n) {
     case 4:
+      if (ws.nl == 3) return stepWith<4, 3>(*world_, options_, ws, from, to, info);
       return stepWith<4>(*world_, options_, ws, from, to, info);
     case 7:
       return stepWith<7>(*world_, options_, ws, from, to, info);
