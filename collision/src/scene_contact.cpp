@@ -62,6 +62,7 @@ class SceneContactWorkspace final : public ContactWorkspace {
  public:
   explicit SceneContactWorkspace(const CollisionWorld& w)
       : world(&w),
+        lever(&w.leverArms()),
         cw(w),
         n(w.arm().dof()),
         nl(w.clearanceCount()),
@@ -114,6 +115,9 @@ class SceneContactWorkspace final : public ContactWorkspace {
   }
 
   const CollisionWorld* world;
+  // The world's lever arms (CollisionWorld::leverArms, fixed with the world): kept here so that
+  // a step does not ask the world for them (a call into its implementation) twice.
+  const Eigen::MatrixXd* lever;
   CollisionWorkspace cw;
   int n, nl;
   // Clearance entries 0..links-1 are the links; links..nl-1 the self pairs.
@@ -291,7 +295,7 @@ class Stepper {
   int entries() const { return NL > 0 ? NL : ws_.nl; }
 
   Stepper(const CollisionWorld& world, const ContactOptions& o, SceneContactWorkspace& ws)
-      : world_(world), o_(o), ws_(ws), lever_(world.leverArms()), query_{o.cull, o.closed_form} {}
+      : world_(world), o_(o), ws_(ws), lever_(*ws.lever), query_{o.cull, o.closed_form} {}
 
   // Refreshes the cache at q: exact per-link clearances below the horizon. The old cache,
   // moved by the lever bound, is a valid lower bound at q: links it keeps above the horizon
@@ -761,7 +765,7 @@ double stepWith(const CollisionWorld& world, const ContactOptions& options,
                 const Eigen::Ref<const Eigen::VectorXd>& to, StepContact& info) {
   Stepper<N, NL> st(world, options, ws);
   const int dofs = N > 0 ? N : ws.n;
-  const Eigen::MatrixXd& lever = world.leverArms();
+  const Eigen::MatrixXd& lever = *ws.lever;
   const double margin = options.certify_margin;
   ++ws.counters.steps;
   info = StepContact{};
