@@ -611,7 +611,8 @@ TEST(SceneContactTest, PlaneCertificateHoldsWithAPrismaticJointAndRotatedOrigins
 // covers the link's turn away from its first-order path (the end moves on a circle, not on its
 // tangent). From planes made at q0 (a full refresh there), single-joint steps of 0.1-0.4 rad
 // that only the planes prove free must be free on a fine grid and report a clearance at most
-// the exact one at their end.
+// the exact one at their end; so must the step back half way, whose largest move from q0 is at
+// its start (the remainder is taken at a_max, not at the end's move).
 TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
   for (const bool slider : {false, true}) {
     const auto world = slider ? test::sliderArmWorld()
@@ -624,8 +625,19 @@ TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
     const int n = arm.dof();
     Eigen::VectorXd exact(world->clearanceCount());
     Rng rng(31);
-    long tried = 0, by_planes = 0;
+    long tried = 0, by_planes = 0, back_by_planes = 0;
     double tightest = kInf;  // the smallest exact clearance less the reported one
+    // A step only the planes proved free: free on a grid, its clearance a lower bound.
+    auto checkFree = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                         const StepContact& info, const char* what) {
+      for (int k = 1; k <= 32; ++k)
+        ASSERT_FALSE(world->collides(lerp(from, to, k / 32.0), cw)) << what;
+      world->linkClearances(to, cw, kInf, true, exact);
+      ASSERT_LE(info.clearance, exact.minCoeff() + 1e-9)
+          << (slider ? "slider " : "hoap3 ") << what << ": " << from.transpose() << " -> "
+          << to.transpose();
+      tightest = std::min(tightest, exact.minCoeff() - info.clearance);
+    };
     for (int trial = 0; trial < 3000; ++trial) {
       Eigen::VectorXd q0(n);
       for (int j = 0; j < n; ++j) q0[j] = rng.uniform(lim.lower[j], lim.upper[j]);
@@ -643,19 +655,28 @@ TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
           if (SceneContactModel::counters(*ws).plane_certified == before) continue;
           ++by_planes;
           ASSERT_EQ(s, 1.0);
-          for (int k = 1; k <= 32; ++k)
-            ASSERT_FALSE(world->collides(lerp(q0, to, k / 32.0), cw)) << trial << " " << j;
-          world->linkClearances(to, cw, kInf, true, exact);
-          ASSERT_LE(info.clearance, exact.minCoeff() + 1e-9)
-              << (slider ? "slider" : "hoap3") << " trial " << trial << " joint " << j << " theta "
-              << theta;
-          tightest = std::min(tightest, exact.minCoeff() - info.clearance);
+          ASSERT_NO_FATAL_FAILURE(checkFree(q0, to, info, "out"));
+          // Back half way, from the same cache (no refresh since q0).
+          Eigen::VectorXd back = q0;
+          back[j] = 0.5 * (q0[j] + to[j]);
+          const ContactCounters now = SceneContactModel::counters(*ws);
+          StepContact back_info;
+          const double sb = model.step(*ws, to, back, back_info);
+          const ContactCounters& after = SceneContactModel::counters(*ws);
+          if (after.refreshes != now.refreshes || after.plane_certified == now.plane_certified)
+            continue;
+          ++back_by_planes;
+          ASSERT_EQ(sb, 1.0);
+          ASSERT_NO_FATAL_FAILURE(checkFree(to, back, back_info, "back"));
         }
       }
     }
     EXPECT_GT(by_planes, 100) << slider;
+    EXPECT_GT(back_by_planes, 100) << slider;
+    EXPECT_GE(tightest, 0.0);
     std::cout << (slider ? "slider arm" : "HOAP-3") << ": " << tried << " single-joint steps, "
-              << by_planes << " proved free by the planes; least slack " << tightest << " m\n";
+              << by_planes << " proved free by the planes, " << back_by_planes
+              << " of their steps back too; least slack " << tightest << " m\n";
   }
 }
 
