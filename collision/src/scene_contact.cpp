@@ -764,7 +764,7 @@ double stepWith(const CollisionWorld& world, const ContactOptions& options,
                 SceneContactWorkspace& ws, const Eigen::Ref<const Eigen::VectorXd>& from,
                 const Eigen::Ref<const Eigen::VectorXd>& to, StepContact& info) {
   Stepper<N, NL> st(world, options, ws);
-  const int dofs = N > 0 ? N : ws.n;
+  const int dofs = st.dof();
   const Eigen::MatrixXd& lever = *ws.lever;
   const double margin = options.certify_margin;
   ++ws.counters.steps;
