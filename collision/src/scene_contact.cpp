@@ -567,12 +567,11 @@ class Stepper {
   // ahead. Returns whether it refreshed (the step's test is then run again). It is a guess: when
   // the new cache fails on the step too, the step refreshes at `to` as before, one refresh
   // wasted, and a cache made ahead that serves fewer steps than it was made ahead by
-  // (refresh) skips the next one. Not with planes: the directional certificate keeps a gliding
-  // link certified from a cache left behind, so centring it gains little and costs a refresh
-  // where the arm closes in.
+  // (refresh) skips the next one. With planes as well: the directional certificate's remainder
+  // grows with the square of the joints' moves from the cache posture, so a cache centred on
+  // the coming steps serves more of them.
   bool refreshAhead(const Eigen::Ref<const Eigen::VectorXd>& from,
                     const Eigen::Ref<const Eigen::VectorXd>& to) {
-    if (ws_.planes_valid) return false;
     const double m = minOf(std::floor(o_.refresh_ahead * ws_.served), o_.ahead_steps);
     if (!(m >= 1.0)) return false;
     if (!ws_.ahead_ok) {  // the last cache made ahead did not pay: not this time

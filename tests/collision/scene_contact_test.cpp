@@ -754,14 +754,9 @@ TEST(SceneContactTest, RefreshAheadChangesNoAnswer) {
       default_ahead += SceneContactModel::counters(*wa->contact).ahead_refreshes;
     }
     EXPECT_GT(collided, 10) << scene.arm_name;
-    if (planes && scene.arm_name == "hoap3") {
-      // With the directional certificate the refresh ahead is not tried.
-      EXPECT_EQ(ahead_refreshes, 0);
-      EXPECT_EQ(default_ahead, 0);
-    } else {
-      EXPECT_GT(checked, 15) << scene.arm_name;
-      EXPECT_GT(default_ahead, 15);
-    }
+    // With the directional certificate as without it.
+    EXPECT_GT(checked, 15) << scene.arm_name << (planes ? "" : " (no planes)");
+    EXPECT_GT(default_ahead, 15) << scene.arm_name << (planes ? "" : " (no planes)");
     std::cout << scene.arm_name << (planes ? "" : " (no planes)") << ": " << steps
               << " steps stepped again, " << ahead_refreshes << " refreshes ahead, " << checked
               << " steps they proved free checked on a grid; " << collided << " of "

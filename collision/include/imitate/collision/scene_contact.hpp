@@ -79,16 +79,17 @@ struct ContactOptions {
   /// Panda's 41 entries (13 links, 28 self pairs) lose at its slowest start (23: 614k -> 677k),
   /// so the Panda does without it.
   int plane_max_entries = 8;
-  /// When a cache without the directional certificate fails on a step, refresh it first ahead
-  /// of the arm: at the step's end plus this times the steps the failed cache proved free, times
-  /// the step (at most ahead_steps steps), so that the new cache is centred on the coming steps
-  /// instead of starting at them. If the cache made ahead does not prove the step free, or later
-  /// serves fewer steps than it was made ahead by (the arm closed in on an obstacle or turned),
-  /// the step's end is refreshed as without it, and so is the next failure's. With the
-  /// directional certificate a gliding link stays certified from a cache left behind, and there
-  /// it is not tried (on the paper scene it only moved time between starts: 17-23 -2 to -5%,
-  /// 1-7 +6-10%). 0: at the step's end only. Answers do not depend on it. Measured
-  /// (BM_PandaRollout, min of 3 runs): the Panda's start 23 36.6 -> 33 us, starts 1 and 12 +6%.
+  /// When a cache fails on a step, refresh it first ahead of the arm: at the step's end plus
+  /// this times the steps the failed cache proved free, times the step (at most ahead_steps
+  /// steps), so that the new cache is centred on the coming steps instead of starting at them.
+  /// If the cache made ahead does not prove the step free, or later serves fewer steps than it
+  /// was made ahead by (the arm closed in on an obstacle or turned), the step's end is refreshed
+  /// as without it, and so is the next failure's. 0: at the step's end only. Answers do not
+  /// depend on it. Measured (min of 2-3 runs, alternated): the Panda's start 23 36.6 -> 33 us,
+  /// starts 1 and 12 +6%; with the directional certificate, the HOAP-3's starts 13-23 on the
+  /// paper scene -5 to -7.5%, starts 1-7 +5-6%, all starts -2.5% (the certificate's remainder
+  /// grows with the square of the joints' moves from the cache posture, so a cache centred on the
+  /// coming steps serves more of them).
   double refresh_ahead = 0.25;
   double ahead_steps = 8.0;  ///< the most steps ahead refresh_ahead goes
   bool isValid(std::string* error) const;
