@@ -101,7 +101,6 @@ class SceneContactWorkspace final : public ContactWorkspace {
         dq_to(n),
         rem(nl),
         half_sq(n),
-        sixth_cube(n),
         full_plane_count(links, -1),
         full_plane_far(links),
         full_plane_off(plane_off.size()),
@@ -185,8 +184,8 @@ class SceneContactWorkspace final : public ContactWorkspace {
   Eigen::VectorXd plane_far, plane_off, plane_slope;
   Eigen::VectorXd dq_from, dq_to;  // signed moves from cache_q (the plane check's scratch)
   // Per entry, with planes: the plane check's remainder less quad (see planeCheck), summed by
-  // entryCheck from half_sq = a_max^2 / 2 and sixth_cube = a_max^3 / 6 per joint.
-  Eigen::VectorXd rem, half_sq, sixth_cube;
+  // entryCheck from half_sq = a_max^2 / 2 per joint.
+  Eigen::VectorXd rem, half_sq;
   bool full_planes_valid = false;  // the kept full refresh's planes
   std::vector<int> full_plane_count;
   Eigen::VectorXd full_plane_far, full_plane_off, full_plane_slope;
@@ -499,13 +498,14 @@ class Stepper {
   // and R the remainder for joint moves a = a_max (each |q_j - cache_q_j| along the step is at
   // most a_j, and the first-order term is affine along the step, so its least is at an end).
   // Moving the joints one at a time from the distal end, joint j turns the end about its axis
-  // at cache_q by theta = q_j - cache_q_j: u.(Rot - I) v = sin(theta) u.(w x v) + (1 - cos
-  // theta) u.(w x (w x v)), v the end's offset from the axis after the joints beyond j moved,
-  // which is the end's offset at cache_q plus at most sum_{k > j} L(i, k) a_k (L = leverArms());
-  // so with |sin t| <= |t|, |t - sin t| <= |t|^3 / 6, 1 - cos t <= t^2 / 2, |g_j| <= posture(i, j)
-  // and the end's distance from axis j <= L(i, j):
-  //   R = sum_j a_j sum_{k > j} L(i, k) a_k + sum_j L(i, j) a_j^2 / 2 + sum_j posture(i, j) a_j^3 /
-  //   6
+  // at cache_q (the joints before j have not moved) by theta = q_j - cache_q_j. With v the end's
+  // offset from the axis after the joints beyond j moved (its offset at cache_q plus delta,
+  // |delta| <= sum_{k > j} L(i, k) a_k, L = leverArms()) and v_p its part normal to the axis,
+  //   (Rot - I) v = theta w x v + (cos theta - 1) v_p + (sin theta - theta) w x v_p,
+  // whose last two terms are orthogonal, each of norm |v_p| times the real or imaginary part of
+  // e^{i theta} - 1 - i theta, so together at most |v_p| theta^2 / 2 <= L(i, j) a_j^2 / 2. And
+  // u.(theta w x v) is theta g_j (g_j at cache_q) plus at most a_j |delta|. So
+  //   R = sum_j a_j sum_{k > j} L(i, k) a_k + sum_j L(i, j) a_j^2 / 2
   // (its first sum is quad, the lever bound's own second-order term). A prismatic joint moves
   // the end by exactly theta along its axis (the terms above only add slack). On success
   // `at_to` is a lower bound on every entry's clearance at `to`.
@@ -615,8 +615,7 @@ class Stepper {
   // cache_i - max(e_from_i, e_to_i) - quad_i, at_to = min_i cache_i - e_to_i - quad_i. One pass in
   // blocks of eight entries (SIMD packets); the minima are the same in any order.
   // With kRem (planes valid), it also sums each entry's plane remainder less quad, rem =
-  // sum_j L(i, j) a_j^2 / 2 + posture(i, j) a_j^3 / 6 (see planeCheck), a = a_max, in the same
-  // pass over the lever arms.
+  // sum_j L(i, j) a_j^2 / 2 (see planeCheck), a = a_max, in the same pass over the lever arms.
   template <bool kRem>
   void entryCheck(double& worst, double& at_to) const {
     constexpr int kBlock = 8;
@@ -635,12 +634,10 @@ class Stepper {
     double* qd = ws_.quad.data();
     double* rm = ws_.rem.data();
     double* hs = ws_.half_sq.data();
-    double* sc = ws_.sixth_cube.data();
     if (kRem) {
       const double* am = ws_.a_max.data();
       for (int j = 0; j < n; ++j) {
         hs[j] = 0.5 * am[j] * am[j];
-        sc[j] = am[j] * am[j] * am[j] * (1.0 / 6.0);
       }
     }
     Block worst_b = Block::Constant(kInf), at_b = Block::Constant(kInf);
@@ -653,7 +650,7 @@ class Stepper {
         f += pj * af[j];
         t += pj * at[j];
         q += lj * w[j];
-        if (kRem) r += lj * hs[j] + pj * sc[j];
+        if (kRem) r += lj * hs[j];
       }
       Out(ef + i) = f;
       Out(et + i) = t;
@@ -673,7 +670,7 @@ class Stepper {
         f += pj * af[j];
         t += pj * at[j];
         q += lj * w[j];
-        if (kRem) r += lj * hs[j] + pj * sc[j];
+        if (kRem) r += lj * hs[j];
       }
       ef[i] = f;
       et[i] = t;
