@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "imitate/collision/arm_geometry.hpp"
+#include "imitate/collision/obstacle.hpp"
 #include "imitate/collision/scene.hpp"
 #include "imitate/core/default_model.hpp"
 #include "imitate/core/error.hpp"
@@ -607,8 +609,8 @@ TEST(SceneContactTest, PlaneCertificateHoldsWithAPrismaticJointAndRotatedOrigins
 }
 
 // The directional certificate's remainder past first order: with one joint moving, the lever
-// bound's cross term (quad) is zero, and only sum_j L(i, j) a_j^2 / 2 + posture(i, j) a_j^3 / 6
-// covers the link's turn away from its first-order path (the end moves on a circle, not on its
+// bound's cross term (quad) is zero, and only sum_j L(i, j) a_j^2 / 2 covers the link's turn
+// away from its first-order path (the end moves on a circle, not on its
 // tangent). From planes made at q0 (a full refresh there), single-joint steps of 0.1-0.4 rad
 // that only the planes prove free must be free on a fine grid and report a clearance at most
 // the exact one at their end; so must the step back half way, whose largest move from q0 is at
@@ -677,6 +679,108 @@ TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
     std::cout << (slider ? "slider arm" : "HOAP-3") << ": " << tried << " single-joint steps, "
               << by_planes << " proved free by the planes, " << back_by_planes
               << " of their steps back too; least slack " << tightest << " m\n";
+  }
+}
+
+// The remainder of the directional certificate is tight, so a test can catch one too small.
+// A pendulum (one revolute joint about z) carries k spheres (radius 2 cm) at 30-33.5 cm from
+// the axis, each facing a wide box inside its circle: turning the joint moves each sphere along
+// the box's face to first order (its slope is 0), and only the turn's (1 - cos) part brings it
+// closer, by d (1 - cos theta), which the remainder bounds by L theta^2 / 2 with L = d. From
+// planes made at q = 0, steps of 0.05-0.5 rad that the planes prove free must be free on a fine
+// grid and report at most the exact clearance (and so must the step back half way). The grid
+// of clearances includes steps that collide although a remainder half as large would prove
+// them free. And a step from inside the box to near q = 0 reports the contact: its remainder is
+// taken at the step's largest move from the cache posture (at its start), not at its end's.
+// With one sphere the step runs the per-entry tail and, with eight, the eight-entry SIMD block;
+// either way the generic step (stepWith<0>: a one-joint arm).
+TEST(SceneContactTest, PlaneRemainderIsTightForATurnTowardAnObstacle) {
+  const double radius = 0.02;
+  for (const int spheres : {1, 8}) {
+    long certified = 0, back_certified = 0, unsound_if_halved = 0, inside = 0;
+    double tightest = kInf;  // the smallest exact clearance less the reported one
+    for (int mm = 2; mm <= 30; ++mm) {
+      const double c0 = 0.001 * mm;  // the nearest (innermost) sphere's clearance at q = 0 [m]
+      JointSpec yaw;
+      yaw.name = "yaw";
+      ArmModel arm("pendulum", {yaw}, Eigen::Vector3d(0.3, 0, 0));
+      ArmGeometry geometry;
+      for (int k = 0; k < spheres; ++k)
+        geometry.links.push_back(
+            LinkShape::sphere("s" + std::to_string(k), 0,
+                              Eigen::Vector3d(0.3 + 0.005 * k, 0, 0.02 * k - 0.07), radius));
+      const double face = 0.3 - radius - c0;  // the box's face toward the spheres, x = face
+      std::vector<Obstacle> obstacles{Obstacle::box("wall", Eigen::Vector3d(face - 0.05, 0, 0),
+                                                    Eigen::Vector3d(0.1, 0.8, 0.4))};
+      const auto world = std::make_shared<const CollisionWorld>(std::move(arm), std::move(geometry),
+                                                                std::move(obstacles));
+      ASSERT_EQ(world->clearanceCount(), spheres);
+      const SceneContactModel model(world);
+      auto ws = model.makeWorkspace();
+      CollisionWorkspace cw(*world);
+      Eigen::VectorXd exact(world->clearanceCount());
+      const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(1);
+      auto checkFree = [&](const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                           const StepContact& info) {
+        for (int k = 1; k <= 64; ++k) ASSERT_FALSE(world->collides(lerp(from, to, k / 64.0), cw));
+        world->linkClearances(to, cw, kInf, true, exact);
+        ASSERT_LE(info.clearance, exact.minCoeff() + 1e-12)
+            << spheres << " spheres, c0 " << c0 << ": " << from[0] << " -> " << to[0];
+        tightest = std::min(tightest, exact.minCoeff() - info.clearance);
+      };
+      for (int step = -10; step <= 10; ++step) {
+        if (step == 0) continue;
+        const Eigen::VectorXd to = Eigen::VectorXd::Constant(1, 0.05 * step);
+        // Whether half the remainder would prove the step free, and whether it collides.
+        world->linkClearances(q0, cw, kInf, true, exact);
+        bool half_passes = true;
+        for (int k = 0; k < spheres; ++k)
+          half_passes = half_passes && exact[k] - world->leverArms()(k, 0) * to[0] * to[0] / 4.0 >
+                                           ContactOptions{}.certify_margin;
+        if (half_passes && world->collides(to, cw)) ++unsound_if_halved;
+        model.clearance(*ws, q0);
+        const long before = SceneContactModel::counters(*ws).plane_certified;
+        StepContact info;
+        const double s = model.step(*ws, q0, to, info);
+        if (SceneContactModel::counters(*ws).plane_certified == before) continue;
+        ++certified;
+        ASSERT_EQ(s, 1.0);
+        ASSERT_NO_FATAL_FAILURE(checkFree(q0, to, info));
+        const Eigen::VectorXd back = Eigen::VectorXd::Constant(1, 0.5 * to[0]);
+        const ContactCounters now = SceneContactModel::counters(*ws);
+        StepContact back_info;
+        const double sb = model.step(*ws, to, back, back_info);
+        const ContactCounters& after = SceneContactModel::counters(*ws);
+        if (after.refreshes != now.refreshes || after.plane_certified == now.plane_certified)
+          continue;
+        ++back_certified;
+        ASSERT_EQ(sb, 1.0);
+        ASSERT_NO_FATAL_FAILURE(checkFree(to, back, back_info));
+      }
+      // A step that starts inside the box and ends near the cache posture: its largest move from
+      // the cache is at its start, where the remainder is taken, so no certificate holds and the
+      // step reports the contact (block: a start in collision).
+      for (int step = -10; step <= 10; ++step) {
+        const Eigen::VectorXd from = Eigen::VectorXd::Constant(1, 0.05 * step);
+        if (!world->collides(from, cw)) continue;
+        const Eigen::VectorXd to = Eigen::VectorXd::Constant(1, 0.1 * from[0]);
+        model.clearance(*ws, q0);
+        StepContact info;
+        model.step(*ws, from, to, info);
+        ++inside;
+        ASSERT_TRUE(info.contact) << spheres << " spheres, c0 " << c0 << ": " << from[0];
+      }
+    }
+    EXPECT_GT(inside, 50) << spheres;
+    EXPECT_GT(certified, 100) << spheres;
+    EXPECT_GT(back_certified, 100) << spheres;
+    EXPECT_GT(unsound_if_halved, 10) << spheres;
+    EXPECT_GE(tightest, 0.0);
+    EXPECT_LT(tightest, 1e-4) << spheres;  // (the bound is nearly exact here)
+    std::cout << spheres << " sphere(s): " << certified << " steps proved free by the planes, "
+              << back_certified << " of their steps back too, " << unsound_if_halved
+              << " colliding steps half the remainder would prove free; least slack " << tightest
+              << " m\n";
   }
 }
 
