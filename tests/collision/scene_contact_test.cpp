@@ -105,6 +105,17 @@ void stepWithAndWithoutPlanes(const CollisionWorld& world, const SceneContactMod
   ASSERT_LE(a.clearance, exact.minCoeff() + tolerance) << step;
 }
 
+// One step from -> to, its fraction in `s`: whether the directional certificate alone proved it
+// free from the cache as it was (no refresh), for the single-joint tests.
+bool planesAloneProved(const SceneContactModel& model, ContactWorkspace& ws,
+                       const Eigen::VectorXd& from, const Eigen::VectorXd& to, StepContact& info,
+                       double& s) {
+  const ContactCounters before = SceneContactModel::counters(ws);
+  s = model.step(ws, from, to, info);
+  const ContactCounters& after = SceneContactModel::counters(ws);
+  return after.refreshes == before.refreshes && after.plane_certified > before.plane_certified;
+}
+
 TEST(SceneContactTest, ModeNamesRoundTrip) {
   for (ContactMode m : {ContactMode::kBlock, ContactMode::kPenalty, ContactMode::kGhost})
     EXPECT_EQ(parseContactMode(contactModeName(m)), m);
@@ -650,23 +661,19 @@ TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
           Eigen::VectorXd to = q0;
           to[j] = std::clamp(q0[j] + theta, lim.lower[j], lim.upper[j]);
           model.clearance(*ws, q0);
-          const long before = SceneContactModel::counters(*ws).plane_certified;
           StepContact info;
-          const double s = model.step(*ws, q0, to, info);
+          double s = 0.0;
           ++tried;
-          if (SceneContactModel::counters(*ws).plane_certified == before) continue;
+          if (!planesAloneProved(model, *ws, q0, to, info, s)) continue;
           ++by_planes;
           ASSERT_EQ(s, 1.0);
           ASSERT_NO_FATAL_FAILURE(checkFree(q0, to, info, "out"));
           // Back half way, from the same cache (no refresh since q0).
           Eigen::VectorXd back = q0;
           back[j] = 0.5 * (q0[j] + to[j]);
-          const ContactCounters now = SceneContactModel::counters(*ws);
           StepContact back_info;
-          const double sb = model.step(*ws, to, back, back_info);
-          const ContactCounters& after = SceneContactModel::counters(*ws);
-          if (after.refreshes != now.refreshes || after.plane_certified == now.plane_certified)
-            continue;
+          double sb = 0.0;
+          if (!planesAloneProved(model, *ws, to, back, back_info, sb)) continue;
           ++back_by_planes;
           ASSERT_EQ(sb, 1.0);
           ASSERT_NO_FATAL_FAILURE(checkFree(to, back, back_info, "back"));
@@ -739,20 +746,16 @@ TEST(SceneContactTest, PlaneRemainderIsTightForATurnTowardAnObstacle) {
                                            ContactOptions{}.certify_margin;
         if (half_passes && world->collides(to, cw)) ++unsound_if_halved;
         model.clearance(*ws, q0);
-        const long before = SceneContactModel::counters(*ws).plane_certified;
         StepContact info;
-        const double s = model.step(*ws, q0, to, info);
-        if (SceneContactModel::counters(*ws).plane_certified == before) continue;
+        double s = 0.0;
+        if (!planesAloneProved(model, *ws, q0, to, info, s)) continue;
         ++certified;
         ASSERT_EQ(s, 1.0);
         ASSERT_NO_FATAL_FAILURE(checkFree(q0, to, info));
         const Eigen::VectorXd back = Eigen::VectorXd::Constant(1, 0.5 * to[0]);
-        const ContactCounters now = SceneContactModel::counters(*ws);
         StepContact back_info;
-        const double sb = model.step(*ws, to, back, back_info);
-        const ContactCounters& after = SceneContactModel::counters(*ws);
-        if (after.refreshes != now.refreshes || after.plane_certified == now.plane_certified)
-          continue;
+        double sb = 0.0;
+        if (!planesAloneProved(model, *ws, to, back, back_info, sb)) continue;
         ++back_certified;
         ASSERT_EQ(sb, 1.0);
         ASSERT_NO_FATAL_FAILURE(checkFree(to, back, back_info));
