@@ -636,9 +636,7 @@ class Stepper {
     double* hs = ws_.half_sq.data();
     if (kRem) {
       const double* am = ws_.a_max.data();
-      for (int j = 0; j < n; ++j) {
-        hs[j] = 0.5 * am[j] * am[j];
-      }
+      for (int j = 0; j < n; ++j) hs[j] = 0.5 * am[j] * am[j];
     }
     Block worst_b = Block::Constant(kInf), at_b = Block::Constant(kInf);
     int i = 0;
@@ -846,7 +844,7 @@ double stepWith(const CollisionWorld& world, const ContactOptions& options,
         info.clearance = at_to;
       } else {
         detail::linkDisplacements(lever, to, from, ws.disp);
-        const double bmax = ws.nl ? ws.disp.maxCoeff() : 0.0;
+        const double bmax = st.entries() ? ws.disp.maxCoeff() : 0.0;
         info.clearance = st.refresh(to, st.horizon(bmax), true, e_to);
       }
       return 1.0;
@@ -855,7 +853,7 @@ double stepWith(const CollisionWorld& world, const ContactOptions& options,
 
   detail::linkDisplacements(lever, to, from, ws.disp);
   double bmax = 0.0;
-  if (ws.nl) bmax = maxOf(bmax, ws.disp.maxCoeff());
+  if (st.entries()) bmax = maxOf(bmax, ws.disp.maxCoeff());
 
   if (options.mode != ContactMode::kBlock) {
     // Penalty and ghost: the arm passes; the sweep is still checked so that a pass through an

@@ -693,7 +693,8 @@ TEST(SceneContactTest, PlaneCertificateCoversTheTurnOfASingleJoint) {
 // A pendulum (one revolute joint about z) carries k spheres (radius 2 cm) at 30-33.5 cm from
 // the axis, each facing a wide box inside its circle: turning the joint moves each sphere along
 // the box's face to first order (its slope is 0), and only the turn's (1 - cos) part brings it
-// closer, by d (1 - cos theta), which the remainder bounds by L theta^2 / 2 with L = d. From
+// closer, by d (1 - cos theta), which the remainder bounds by L theta^2 / 2 (L the lever arm,
+// the sphere's distance from the joint's origin: a little over d). From
 // planes made at q = 0, steps of 0.05-0.5 rad that the planes prove free must be free on a fine
 // grid and report at most the exact clearance (and so must the step back half way). The grid
 // of clearances includes steps that collide although a remainder half as large would prove
